@@ -1,0 +1,34 @@
+# Tests: GoogleTest under ctest. Each area keeps its own folder and CMakeLists.txt;
+# a folder is picked up when it exists, so areas grow without editing this file.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(orocos_kdl QUIET)
+
+# Support code shared by every test binary: the allocation counter.
+add_library(boomrt_test_support STATIC support/alloc_counter.cpp)
+target_include_directories(boomrt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(boomrt_test_support PUBLIC Eigen3::Eigen)
+# Eigen checks at run time that nothing allocates while a scope forbids it.
+target_compile_definitions(boomrt_test_support PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+boomrt_strict(boomrt_test_support)
+
+# boomrt_add_gtest(NAME SOURCES ... [LIBS ...] [LABELS ...])
+function(boomrt_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE boomrt::core boomrt_test_support ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE BOOMRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  boomrt_strict(${name})
+  set(labels unit)
+  if(ARG_LABELS)
+    set(labels ${ARG_LABELS})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB area_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir ${area_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
