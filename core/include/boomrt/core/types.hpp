@@ -2,6 +2,8 @@
 // Fixed-size linear-algebra types shared by every core algorithm.
 // Nothing here allocates: every size is known at compile time.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+#include <Eigen/LU>        // 3x3 determinants (closed form for fixed sizes)
 
 namespace boomrt {
 

@@ -1,0 +1,427 @@
+#include "boomrt/config/machine_config.hpp"
+
+#include <cmath>
+#include <initializer_list>
+#include <sstream>
+#include <string_view>
+
+#include <toml++/toml.h>
+
+namespace boomrt::config {
+namespace {
+
+int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    default: return "nothing";
+  }
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// Reads typed values out of toml++ nodes, recording the first error with its place.
+class Reader {
+ public:
+  Reader(std::string file, ConfigError& err) : file_(std::move(file)), err_(err) {}
+
+  bool fail(int line, const std::string& path, const std::string& message) {
+    err_.file = file_;
+    err_.line = line;
+    err_.key_path = path;
+    err_.message = message;
+    return false;
+  }
+
+  // Every key of t must be one of `allowed`.
+  bool only_keys(const toml::table& t, const std::string& path,
+                 std::initializer_list<std::string_view> allowed) {
+    for (const auto& [key, node] : t) {
+      bool known = false;
+      for (std::string_view a : allowed) known = known || key.str() == a;
+      if (!known) {
+        std::string list;
+        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        return fail(line_of(node), join(path, key.str()),
+                    "unknown key (allowed here: " + list + ")");
+      }
+    }
+    return true;
+  }
+
+  const toml::table* table(const toml::table& parent, int parent_line, const std::string& parent_path,
+                           std::string_view key, bool required) {
+    const toml::node* n = parent.get(key);
+    const std::string path = join(parent_path, key);
+    if (n == nullptr) {
+      if (required) fail(parent_line, path, "missing table");
+      return nullptr;
+    }
+    if (!n->is_table()) {
+      fail(line_of(*n), path, "expected a table, got " + type_name(*n));
+      return nullptr;
+    }
+    return n->as_table();
+  }
+
+  bool number(const toml::node& n, const std::string& path, double& out) {
+    if (n.is_integer()) {
+      out = static_cast<double>(n.as_integer()->get());
+      return true;
+    }
+    if (!n.is_floating_point()) {
+      return fail(line_of(n), path, "expected a number, got " + type_name(n));
+    }
+    out = n.as_floating_point()->get();
+    if (!std::isfinite(out)) return fail(line_of(n), path, "value is not finite (" + fmt(out) + ")");
+    return true;
+  }
+
+  // A required (or optional, keeping `out`) number member of t.
+  bool number(const toml::table& t, int table_line, const std::string& table_path,
+              std::string_view key, double& out, bool required = true) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) {
+      return required ? fail(table_line, join(table_path, key), "missing key") : true;
+    }
+    return number(*n, join(table_path, key), out);
+  }
+
+  bool positive(const toml::table& t, int table_line, const std::string& table_path,
+                std::string_view key, double& out) {
+    if (!number(t, table_line, table_path, key, out)) return false;
+    if (!(out > 0)) {
+      return fail(line_of(*t.get(key)), join(table_path, key), "must be positive (got " + fmt(out) + ")");
+    }
+    return true;
+  }
+
+  // A numeric array of exactly `want` entries, or (when want2 > 0) of want or want2.
+  bool numbers(const toml::table& t, int table_line, const std::string& table_path,
+               std::string_view key, double* out, std::size_t want, std::size_t& got,
+               std::size_t want2 = 0, bool required = true) {
+    const toml::node* n = t.get(key);
+    const std::string path = join(table_path, key);
+    got = 0;
+    if (n == nullptr) return required ? fail(table_line, path, "missing key") : true;
+    if (!n->is_array()) return fail(line_of(*n), path, "expected an array, got " + type_name(*n));
+    const toml::array& a = *n->as_array();
+    if (a.size() != want && (want2 == 0 || a.size() != want2)) {
+      std::string sizes = std::to_string(want) + (want2 ? " or " + std::to_string(want2) : "");
+      return fail(line_of(*n), path,
+                  "expected " + sizes + " numbers, got " + std::to_string(a.size()));
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (!number(a[i], path + "[" + std::to_string(i) + "]", out[i])) return false;
+    }
+    got = a.size();
+    return true;
+  }
+
+  bool vec3(const toml::table& t, int table_line, const std::string& table_path,
+            std::string_view key, Vec3<double>& out, bool required = true) {
+    double v[3] = {out.x(), out.y(), out.z()};
+    std::size_t got = 0;
+    if (!numbers(t, table_line, table_path, key, v, 3, got, 0, required)) return false;
+    if (got == 3) out = Vec3<double>(v[0], v[1], v[2]);
+    return true;
+  }
+
+  bool string(const toml::table& t, int table_line, const std::string& table_path,
+              std::string_view key, std::string& out) {
+    const toml::node* n = t.get(key);
+    const std::string path = join(table_path, key);
+    if (n == nullptr) return fail(table_line, path, "missing key");
+    if (!n->is_string()) return fail(line_of(*n), path, "expected a string, got " + type_name(*n));
+    out = n->as_string()->get();
+    return true;
+  }
+
+  static std::string join(const std::string& a, std::string_view b) {
+    return a.empty() ? std::string(b) : a + "." + std::string(b);
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+  ConfigError& err_;
+};
+
+bool parse(const std::string& path, toml::table& out, ConfigError& err) {
+  try {
+    out = toml::parse_file(path);
+    return true;
+  } catch (const toml::parse_error& e) {
+    err.file = path;
+    err.line = static_cast<int>(e.source().begin.line);
+    err.key_path.clear();
+    err.message = std::string(e.description());
+    if (err.message.rfind("File could not be opened", 0) == 0 || err.line == 0) {
+      err.line = 0;
+      err.message = "cannot read file (" + std::string(e.description()) + ")";
+    } else {
+      err.message = "TOML syntax error: " + err.message;
+    }
+    return false;
+  }
+}
+
+const toml::array* joints_array(Reader& r, const toml::table& root, const toml::table& boom,
+                                int boom_line) {
+  const toml::node* n = boom.get("joints");
+  if (n == nullptr) {
+    r.fail(boom_line, "boom.joints", "missing: at least one [[boom.joints]] table");
+    return nullptr;
+  }
+  if (!n->is_array_of_tables()) {
+    r.fail(line_of(*n), "boom.joints", "expected [[boom.joints]] tables, got " + type_name(*n));
+    return nullptr;
+  }
+  (void)root;
+  return n->as_array();
+}
+
+bool read_body(Reader& r, const toml::table& jt, int line, const std::string& path,
+               RigidBody<double>& body) {
+  if (!r.positive(jt, line, path, "mass", body.mass_kg)) return false;
+  if (!r.vec3(jt, line, path, "com", body.com_m)) return false;
+  double in[6] = {};
+  std::size_t got = 0;
+  if (!r.numbers(jt, line, path, "inertia", in, 3, got, 6)) return false;
+  Mat3<double> I;
+  if (got == 3) {
+    I << in[0], 0, 0, 0, in[1], 0, 0, 0, in[2];
+  } else {  // Ixx Iyy Izz Ixy Ixz Iyz
+    I << in[0], in[3], in[4], in[3], in[1], in[5], in[4], in[5], in[2];
+  }
+  body.inertia_com_kgm2 = I;
+  const ModelError e = check_body(body);
+  if (e != ModelError::kOk) {
+    const char* key = e == ModelError::kMassNotPositive ? "mass" : "inertia";
+    return r.fail(line_of(*jt.get(key)), Reader::join(path, key), to_string(e));
+  }
+  return true;
+}
+
+bool read_dh(Reader& r, const toml::table& t, int line, const std::string& path,
+             DhPlacement<double>& dh, bool all_required) {
+  return r.number(t, line, path, "alpha", dh.alpha_rad, all_required) &&
+         r.number(t, line, path, "a", dh.a_m, true) &&
+         r.number(t, line, path, "d", dh.d_m, all_required) &&
+         r.number(t, line, path, "theta", dh.theta_rad, false);
+}
+
+template <int N>
+bool read_joint(Reader& r, const toml::table& jt, int index, MachineConfig<N>& out) {
+  const int line = line_of(jt);
+  const std::string path = "boom.joints[" + std::to_string(index) + "]";
+  if (!r.only_keys(jt, path, {"name", "type", "alpha", "a", "d", "theta", "axis", "limits", "mass",
+                              "com", "inertia"})) {
+    return false;
+  }
+  JointParams<double>& j = out.boom.joints[static_cast<std::size_t>(index)];
+  std::string& name = out.joint_names[static_cast<std::size_t>(index)];
+  if (!r.string(jt, line, path, "name", name)) return false;
+  std::string type;
+  if (!r.string(jt, line, path, "type", type)) return false;
+  if (type == "revolute") {
+    j.type = JointType::kRevolute;
+    if (const toml::node* ax = jt.get("axis")) {
+      return r.fail(line_of(*ax), path + ".axis",
+                    "only prismatic joints take an axis (revolute joints turn about z)");
+    }
+  } else if (type == "prismatic") {
+    j.type = JointType::kPrismatic;
+    j.axis = Vec3<double>(0, 0, 1);
+    if (!r.vec3(jt, line, path, "axis", j.axis, false)) return false;
+    if (!(j.axis.norm() > 1e-9)) {
+      return r.fail(line_of(*jt.get("axis")), path + ".axis", "prismatic axis has zero length");
+    }
+  } else {
+    return r.fail(line_of(*jt.get("type")), path + ".type",
+                  "expected \"revolute\" or \"prismatic\", got \"" + type + "\"");
+  }
+  if (!read_dh(r, jt, line, path, j.dh, true)) return false;
+  double lim[2] = {};
+  std::size_t got = 0;
+  if (!r.numbers(jt, line, path, "limits", lim, 2, got)) return false;
+  if (lim[0] > lim[1]) {
+    return r.fail(line_of(*jt.get("limits")), path + ".limits",
+                  "min > max (" + fmt(lim[0]) + " > " + fmt(lim[1]) + ")");
+  }
+  j.q_min = lim[0];
+  j.q_max = lim[1];
+  return read_body(r, jt, line, path, j.body);
+}
+
+bool read_axle(Reader& r, const toml::table& truck, int truck_line, const char* key,
+               TruckAxleSection& axle) {
+  const std::string path = std::string("truck.") + key;
+  const toml::table* t = r.table(truck, truck_line, "truck", key, true);
+  if (t == nullptr) return false;
+  const int line = line_of(*t);
+  return r.only_keys(*t, path, {"track", "unsprung_mass", "spring_rate", "damping", "tire_rate",
+                                "tire_damping"}) &&
+         r.positive(*t, line, path, "track", axle.track_m) &&
+         r.positive(*t, line, path, "unsprung_mass", axle.unsprung_mass_kg) &&
+         r.positive(*t, line, path, "spring_rate", axle.spring_rate_Npm) &&
+         r.positive(*t, line, path, "damping", axle.damping_Nspm) &&
+         r.positive(*t, line, path, "tire_rate", axle.tire_rate_Npm) &&
+         r.positive(*t, line, path, "tire_damping", axle.tire_damping_Nspm);
+}
+
+bool read_truck(Reader& r, const toml::table& root, TruckSection& truck) {
+  const toml::table* t = r.table(root, 1, "", "truck", true);
+  if (t == nullptr) return false;
+  const int line = line_of(*t);
+  return r.only_keys(*t, "truck", {"sprung_mass", "cg_to_front_axle", "cg_to_rear_axle",
+                                   "cg_height", "roll_inertia", "pitch_inertia", "front", "rear"}) &&
+         r.positive(*t, line, "truck", "sprung_mass", truck.sprung_mass_kg) &&
+         r.positive(*t, line, "truck", "cg_to_front_axle", truck.cg_to_front_axle_m) &&
+         r.positive(*t, line, "truck", "cg_to_rear_axle", truck.cg_to_rear_axle_m) &&
+         r.positive(*t, line, "truck", "cg_height", truck.cg_height_m) &&
+         r.positive(*t, line, "truck", "roll_inertia", truck.roll_inertia_kgm2) &&
+         r.positive(*t, line, "truck", "pitch_inertia", truck.pitch_inertia_kgm2) &&
+         read_axle(r, *t, line, "front", truck.front) && read_axle(r, *t, line, "rear", truck.rear);
+}
+
+template <int N>
+bool read_control(Reader& r, const toml::table& root, ControlSection<N>& control) {
+  const toml::table* t = r.table(root, 1, "", "control", true);
+  if (t == nullptr) return false;
+  const int line = line_of(*t);
+  if (!r.only_keys(*t, "control", {"kp", "kd"})) return false;
+  std::size_t got = 0;
+  if (!r.numbers(*t, line, "control", "kp", control.kp.data(), N, got)) return false;
+  if (!r.numbers(*t, line, "control", "kd", control.kd.data(), N, got)) return false;
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (control.kp[k] < 0 || control.kd[k] < 0) {
+      const char* key = control.kp[k] < 0 ? "kp" : "kd";
+      return r.fail(line_of(*t->get(key)), "control." + std::string(key) + "[" + std::to_string(i) + "]",
+                    "gains must not be negative");
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool read_joint_count(const std::string& path, int& count, ConfigError& err) {
+  toml::table root;
+  if (!parse(path, root, err)) return false;
+  Reader r(path, err);
+  const toml::table* boom = r.table(root, 1, "", "boom", true);
+  if (boom == nullptr) return false;
+  const toml::array* joints = joints_array(r, root, *boom, line_of(*boom));
+  if (joints == nullptr) return false;
+  count = static_cast<int>(joints->size());
+  return true;
+}
+
+template <int N>
+bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& err) {
+  toml::table root;
+  if (!parse(path, root, err)) return false;
+  Reader r(path, err);
+  MachineConfig<N> cfg;
+  cfg.path = path;
+  if (!r.only_keys(root, "", {"environment", "boom", "truck", "control"})) return false;
+
+  if (const toml::table* env = r.table(root, 1, "", "environment", false)) {
+    if (!r.only_keys(*env, "environment", {"gravity"})) return false;
+    if (!r.positive(*env, line_of(*env), "environment", "gravity", cfg.boom.gravity_mps2)) return false;
+  }
+
+  const toml::table* boom = r.table(root, 1, "", "boom", true);
+  if (boom == nullptr) return false;
+  const int boom_line = line_of(*boom);
+  if (!r.only_keys(*boom, "boom", {"mount", "joints", "tool", "payload"})) return false;
+
+  const toml::table* mount = r.table(*boom, boom_line, "boom", "mount", true);
+  if (mount == nullptr) return false;
+  if (!r.only_keys(*mount, "boom.mount", {"position", "yaw"}) ||
+      !r.vec3(*mount, line_of(*mount), "boom.mount", "position", cfg.boom.mount.position_m) ||
+      !r.number(*mount, line_of(*mount), "boom.mount", "yaw", cfg.boom.mount.yaw_rad, false)) {
+    return false;
+  }
+
+  const toml::array* joints = joints_array(r, root, *boom, boom_line);
+  if (joints == nullptr) return false;
+  if (static_cast<int>(joints->size()) != N) {
+    return r.fail(line_of(*boom->get("joints")), "boom.joints",
+                  "this build expects " + std::to_string(N) + " joints, the file has " +
+                      std::to_string(joints->size()));
+  }
+  for (int i = 0; i < N; ++i) {
+    if (!read_joint(r, *(*joints)[static_cast<std::size_t>(i)].as_table(), i, cfg)) return false;
+  }
+
+  const toml::table* tool = r.table(*boom, boom_line, "boom", "tool", true);
+  if (tool == nullptr) return false;
+  if (!r.only_keys(*tool, "boom.tool", {"alpha", "a", "d", "theta"}) ||
+      !read_dh(r, *tool, line_of(*tool), "boom.tool", cfg.boom.tool, false)) {
+    return false;
+  }
+
+  const toml::table* payload = r.table(*boom, boom_line, "boom", "payload", true);
+  if (payload == nullptr) return false;
+  const int pl_line = line_of(*payload);
+  if (!r.only_keys(*payload, "boom.payload", {"mass", "offset"}) ||
+      !r.number(*payload, pl_line, "boom.payload", "mass", cfg.boom.payload.mass_kg) ||
+      !r.vec3(*payload, pl_line, "boom.payload", "offset", cfg.boom.payload.offset_m, false)) {
+    return false;
+  }
+  if (cfg.boom.payload.mass_kg < 0) {
+    return r.fail(line_of(*payload->get("mass")), "boom.payload.mass",
+                  "must not be negative (got " + fmt(cfg.boom.payload.mass_kg) + ")");
+  }
+
+  if (!read_truck(r, root, cfg.truck)) return false;
+  if (!read_control<N>(r, root, cfg.control)) return false;
+
+  // The core's own validation is the last word (it sees the merged model).
+  Model<double, N> model;
+  const ModelStatus st = build_model(cfg.boom, model);
+  if (!st.ok()) {
+    const std::string where = st.joint >= 0 ? "boom.joints[" + std::to_string(st.joint) + "]" : "boom";
+    return r.fail(st.joint >= 0 ? line_of(*(*joints)[static_cast<std::size_t>(st.joint)].as_table())
+                                : boom_line,
+                  where, to_string(st.error));
+  }
+  out = cfg;
+  return true;
+}
+
+template <int N>
+bool build_model_from(const MachineConfig<N>& cfg, Model<double, N>& model, ConfigError& err) {
+  const ModelStatus st = build_model(cfg.boom, model);
+  if (st.ok()) return true;
+  err.file = cfg.path;
+  err.line = 0;
+  err.key_path = st.joint >= 0 ? "boom.joints[" + std::to_string(st.joint) + "]" : "boom";
+  err.message = to_string(st.error);
+  return false;
+}
+
+template bool load_machine<4>(const std::string&, MachineConfig<4>&, ConfigError&);
+template bool load_machine<5>(const std::string&, MachineConfig<5>&, ConfigError&);
+template bool build_model_from<4>(const MachineConfig<4>&, Model<double, 4>&, ConfigError&);
+template bool build_model_from<5>(const MachineConfig<5>&, Model<double, 5>&, ConfigError&);
+
+}  // namespace boomrt::config

@@ -1,0 +1,8 @@
+#pragma once
+// The boomrt tool's subcommands. Each returns the process exit code:
+// 0 success, 2 bad input (arguments or configuration), 1 anything else.
+namespace boomrt::cli {
+
+int cmd_dynamics(int argc, char** argv);
+
+}  // namespace boomrt::cli

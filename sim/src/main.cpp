@@ -1,0 +1,42 @@
+// boomrt: the desktop tool. Subcommands evaluate the boom and truck models from a
+// machine file; see `boomrt --help`.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int, char**);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"dynamics", boomrt::cli::cmd_dynamics,
+     "joint forces and the boom's wrench on the truck for one (q, qd, qdd)"},
+};
+
+void print_help() {
+  std::printf("usage: boomrt COMMAND [options]   (boomrt COMMAND --help for its options)\n\n"
+              "commands:\n");
+  for (const Command& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
+    print_help();
+    return argc < 2 ? boomrt::cli::kUsageExitCode : 0;
+  }
+  for (const Command& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc, argv);
+  }
+  std::fprintf(stderr, "boomrt: unknown command '%s' (see boomrt --help)\n", argv[1]);
+  return boomrt::cli::kUsageExitCode;
+}
