@@ -1,0 +1,144 @@
+#pragma once
+// Stability envelope protection: a load-moment limiter on the commanded joint
+// velocities, as on cranes and aerial devices. The caller supplies the stability
+// margin now and the margin predicted for the commanded motion (e.g. the truck model
+// evaluated at q + qd_cmd * lookahead); thresholds warning > limit, same units.
+//
+//   margin-reducing motion = predicted margin < current margin
+//   m_eff = min(margin, predicted) for a margin-reducing motion
+//   - not margin-reducing, or m_eff >= warning:   pass (scale 1)
+//   - limit < m_eff < warning:                   slowed, scale = s(x), x = (m_eff - limit) / (warning - limit),
+//                                                s(x) = x^2 (3 - 2 x): smooth, 1 at warning, 0 at limit
+//   - m_eff <= limit:                             refused (scale 0)
+//   - a non-finite margin:                        refused (reason kMarginInvalid, counted)
+// Margin-increasing motion is never slowed: it is how the operator gets out.
+// The whole velocity vector is scaled, so the direction of motion is kept; a position
+// reference generator is slowed the same way by advancing it by scale * dt.
+#include <cstdint>
+
+#include "boomrt/control/joint_mask.hpp"
+#include "boomrt/core/types.hpp"
+
+namespace boomrt::control {
+
+template <typename S>
+struct EnvelopeConfig {
+  S warning_margin = S(0.30);  // below this, margin-reducing motion is slowed
+  S limit_margin = S(0.10);    // at or below this, it is refused
+};
+
+enum class EnvelopeConfigError : unsigned char { kOk, kNonFinite, kWarningNotAboveLimit };
+
+enum class EnvelopeReason : unsigned char {
+  kClear,              // above warning: passed
+  kIncreasingMargin,   // below warning, but the motion does not reduce the margin: passed
+  kSlowed,             // between warning and limit, margin-reducing: scaled down
+  kRefused,            // at or below limit, margin-reducing: stopped
+  kMarginInvalid,      // margin or prediction not finite: stopped
+};
+
+inline const char* to_string(EnvelopeReason r) {
+  switch (r) {
+    case EnvelopeReason::kClear: return "clear";
+    case EnvelopeReason::kIncreasingMargin: return "margin-increasing motion allowed";
+    case EnvelopeReason::kSlowed: return "slowed: margin below warning";
+    case EnvelopeReason::kRefused: return "refused: margin at limit";
+    case EnvelopeReason::kMarginInvalid: return "refused: stability margin not valid";
+  }
+  return "unknown envelope reason";
+}
+
+inline const char* to_string(EnvelopeConfigError e) {
+  switch (e) {
+    case EnvelopeConfigError::kOk: return "ok";
+    case EnvelopeConfigError::kNonFinite: return "envelope thresholds must be finite";
+    case EnvelopeConfigError::kWarningNotAboveLimit: return "envelope warning_margin must exceed limit_margin";
+  }
+  return "unknown envelope config error";
+}
+
+template <typename S>
+EnvelopeConfigError validate(const EnvelopeConfig<S>& c) {
+  if (!is_finite(c.warning_margin) || !is_finite(c.limit_margin)) return EnvelopeConfigError::kNonFinite;
+  if (!(c.warning_margin > c.limit_margin)) return EnvelopeConfigError::kWarningNotAboveLimit;
+  return EnvelopeConfigError::kOk;
+}
+
+// Telemetry: what the operator asked for, what was let through and why.
+template <typename S, int N>
+struct EnvelopeOutput {
+  VecN<S, N> qd_operator = VecN<S, N>::Zero();  // original command
+  VecN<S, N> qd_limited = VecN<S, N>::Zero();   // after protection
+  S velocity_scale = S(1);                      // qd_limited = scale * qd_operator
+  S margin = S(0);
+  S margin_predicted = S(0);
+  EnvelopeReason reason = EnvelopeReason::kClear;
+};
+
+struct EnvelopeCounters {
+  std::uint32_t slowed_ticks = 0;
+  std::uint32_t refused_ticks = 0;
+  std::uint32_t invalid_margin_ticks = 0;
+};
+
+template <typename S, int N>
+class EnvelopeProtection {
+ public:
+  EnvelopeConfigError configure(const EnvelopeConfig<S>& c) {
+    const EnvelopeConfigError e = validate(c);
+    if (e == EnvelopeConfigError::kOk) config_ = c;
+    return e;
+  }
+
+  EnvelopeOutput<S, N> limit(const VecN<S, N>& qd_operator, S margin, S margin_predicted) {
+    EnvelopeOutput<S, N> out;
+    out.qd_operator = qd_operator;
+    out.margin = margin;
+    out.margin_predicted = margin_predicted;
+    const S scale = velocity_scale(margin, margin_predicted, out.reason);
+    out.velocity_scale = scale;
+    out.qd_limited = scale * qd_operator;
+    switch (out.reason) {
+      case EnvelopeReason::kSlowed: ++counters_.slowed_ticks; break;
+      case EnvelopeReason::kRefused: ++counters_.refused_ticks; break;
+      case EnvelopeReason::kMarginInvalid: ++counters_.invalid_margin_ticks; break;
+      case EnvelopeReason::kClear:
+      case EnvelopeReason::kIncreasingMargin: break;
+    }
+    return out;
+  }
+
+  // The scale alone (for a position reference: advance it by scale * dt).
+  S velocity_scale(S margin, S margin_predicted, EnvelopeReason& reason) const {
+    if (!is_finite(margin) || !is_finite(margin_predicted)) {
+      reason = EnvelopeReason::kMarginInvalid;
+      return S(0);
+    }
+    const bool reducing = margin_predicted < margin;
+    const S m_eff = reducing ? margin_predicted : margin;
+    if (m_eff >= config_.warning_margin) {
+      reason = EnvelopeReason::kClear;
+      return S(1);
+    }
+    if (!reducing) {
+      reason = EnvelopeReason::kIncreasingMargin;
+      return S(1);
+    }
+    if (m_eff <= config_.limit_margin) {
+      reason = EnvelopeReason::kRefused;
+      return S(0);
+    }
+    const S x = (m_eff - config_.limit_margin) / (config_.warning_margin - config_.limit_margin);
+    reason = EnvelopeReason::kSlowed;
+    return x * x * (S(3) - S(2) * x);
+  }
+
+  const EnvelopeCounters& counters() const { return counters_; }
+  const EnvelopeConfig<S>& config() const { return config_; }
+
+ private:
+  EnvelopeConfig<S> config_{};
+  EnvelopeCounters counters_{};
+};
+
+}  // namespace boomrt::control

@@ -1,0 +1,135 @@
+#pragma once
+// The controller's fault state machine. Pure: driven once per tick by flags, it
+// decides whether the joints are actuated, held or safed, and why. Every reaction
+// time is a tick count from FaultConfig.
+//
+//   INIT  --(init_valid_ticks valid inputs in a row)-------------------> RUN
+//   INIT  --(startup_timeout_ticks ticks without reaching RUN)---------> FAULT(kStartupTimeout)
+//   RUN   --(stale_after_ticks ticks in a row without valid input)-----> HOLD
+//   HOLD  --(recover_valid_ticks valid inputs in a row)----------------> RUN
+//   HOLD  --(hold_max_ticks ticks in HOLD)-----------------------------> FAULT(kInputStale)
+//   any   --(overrun_limit overruns within overrun_window_ticks)-------> FAULT(kOverrunBurst)
+//   any   --(an external fault cause, e.g. estimator lost)-------------> FAULT(that cause)
+//   FAULT --(reset request on a tick with valid input)-----------------> INIT
+// A transition happens on the tick whose input completes its condition (reaction
+// times are exact): HOLD entered on tick t faults on tick t + hold_max_ticks; RUN
+// whose last valid input was on tick t holds on tick t + stale_after_ticks; the
+// first tick after power-up is tick 1 and INIT faults on tick startup_timeout_ticks. Within a tick: external fault, then overrun burst, then the
+// state's own rules; in HOLD the hold timeout beats a recovery on the same tick.
+// FAULT is latched: only a reset with fresh valid input leaves it, and it goes
+// through INIT so the estimator and reference restart from the measured state.
+#include <cstdint>
+
+namespace boomrt::control {
+
+enum class SystemState : unsigned char { kInit, kRun, kHold, kFault };
+
+// What the actuators get in each state.
+enum class Actuation : unsigned char {
+  kNone,          // INIT: no actuation (valves closed / brakes on)
+  kTrack,         // RUN: follow the reference
+  kHoldPosition,  // HOLD: hold the last position, with gravity compensation
+  kSafe,          // FAULT: the safe command
+};
+
+enum class FaultCause : unsigned char {
+  kNone,
+  kStartupTimeout,     // no valid input within startup_timeout_ticks
+  kInputStale,         // input stale for longer than HOLD may last
+  kOverrunBurst,       // overrun_limit deadline overruns within the window
+  kEstimatorLost,      // reported by the caller (JointEstimator: kLost)
+  kNonFiniteCommand,   // reported by the caller (EffortStatus::kNonFiniteInput)
+  kStabilityInvalid,   // reported by the caller (envelope: kMarginInvalid)
+  kExternal,           // any other cause the integrator reports
+};
+
+enum class FaultConfigError : unsigned char {
+  kOk,
+  kZeroTicks,              // every tick count must be >= 1
+  kOverrunWindowTooLong,   // > kMaxOverrunWindowTicks
+  kOverrunLimitTooLarge,   // > overrun_window_ticks
+  kInitNotBeforeTimeout,   // init_valid_ticks >= startup_timeout_ticks: RUN could never be reached
+};
+
+struct FaultConfig {
+  std::uint32_t startup_timeout_ticks = 2000;  // INIT -> FAULT
+  std::uint32_t init_valid_ticks = 20;         // INIT -> RUN (lets the estimator settle)
+  std::uint32_t stale_after_ticks = 10;        // RUN -> HOLD
+  std::uint32_t recover_valid_ticks = 5;       // HOLD -> RUN
+  std::uint32_t hold_max_ticks = 500;          // HOLD -> FAULT
+  std::uint32_t overrun_window_ticks = 1000;   // sliding window for overruns
+  std::uint32_t overrun_limit = 5;             // overruns in the window -> FAULT
+};
+
+struct FaultInput {
+  bool input_valid = false;    // a fresh, accepted measurement arrived this tick
+  bool overrun = false;        // the previous tick missed its deadline
+  bool reset_request = false;  // operator/integrator asks to clear a latched FAULT
+  FaultCause external_fault = FaultCause::kNone;
+};
+
+struct FaultOutput {
+  SystemState state = SystemState::kInit;
+  SystemState previous = SystemState::kInit;
+  bool entered = false;  // state changed on this tick (re-seed estimator/reference on INIT/RUN)
+  Actuation actuation = Actuation::kNone;
+  FaultCause cause = FaultCause::kNone;  // latched cause while in FAULT, else kNone
+  std::uint32_t ticks_in_state = 0;      // ticks since the state was entered (0 on the entry tick)
+  std::uint32_t overruns_in_window = 0;
+};
+
+struct FaultCounters {
+  std::uint32_t ticks = 0;
+  std::uint32_t overruns = 0;
+  std::uint32_t holds = 0;            // RUN -> HOLD
+  std::uint32_t recoveries = 0;       // HOLD -> RUN
+  std::uint32_t faults = 0;
+  std::uint32_t resets_accepted = 0;
+  std::uint32_t resets_refused = 0;   // reset requested without valid input or outside FAULT
+};
+
+const char* to_string(SystemState s);
+const char* to_string(Actuation a);
+const char* to_string(FaultCause c);
+const char* to_string(FaultConfigError e);
+FaultConfigError validate(const FaultConfig& c);
+
+class FaultMonitor {
+ public:
+  static constexpr std::uint32_t kMaxOverrunWindowTicks = 4096;
+
+  FaultMonitor();
+
+  // Keeps the previous config on error. Restarts the machine in INIT.
+  FaultConfigError configure(const FaultConfig& config);
+  void restart();  // back to INIT, counters kept
+
+  // One tick. Constant cost.
+  FaultOutput step(const FaultInput& in);
+
+  SystemState state() const { return state_; }
+  FaultCause cause() const { return cause_; }
+  const FaultCounters& counters() const { return counters_; }
+  const FaultConfig& config() const { return config_; }
+
+ private:
+  void enter(SystemState s, FaultCause cause);
+  void record_overrun(bool overrun);
+  void clear_overruns();
+
+  FaultConfig config_{};
+  FaultCounters counters_{};
+  SystemState state_ = SystemState::kInit;
+  FaultCause cause_ = FaultCause::kNone;
+  bool entered_ = false;
+  SystemState previous_ = SystemState::kInit;
+  std::uint32_t ticks_in_state_ = 0;
+  std::uint32_t valid_run_ = 0;    // consecutive valid inputs
+  std::uint32_t stale_run_ = 0;    // consecutive ticks without valid input
+  // Sliding window of overrun flags: one bit per tick, ring buffer.
+  std::uint32_t window_bits_[kMaxOverrunWindowTicks / 32]{};
+  std::uint32_t window_pos_ = 0;
+  std::uint32_t window_count_ = 0;
+};
+
+}  // namespace boomrt::control

@@ -1,0 +1,271 @@
+#pragma once
+// Joint-state estimator: per joint, a critically damped alpha-beta-gamma filter
+// (a steady-state constant-acceleration tracker) giving q, qd, qdd from position
+// samples. RNE needs qd and qdd; the sensors give only q.
+//
+// Per joint, state x = [q, qd, qdd], period T (the dt of the call):
+//   predict:  q- = q + T qd + T^2/2 qdd,   qd- = qd + T qdd,   qdd- = qdd
+//   update:   r = y - q-
+//             q = q- + alpha r,  qd = qd- + (beta / T) r,  qdd = qdd- + (2 gamma / T^2) r
+// The gains put all three poles of the error dynamics (I - K H) F at z = theta,
+// theta = exp(-w0 T), w0 = 2 pi bandwidth_hz (Brookner's critically damped g-h-k):
+//   alpha = 1 - theta^3,  beta = 1.5 (1 - theta)^2 (1 + theta),  gamma = 0.5 (1 - theta)^3
+//
+// Bandwidth and lag (continuous-time equivalent, valid for w0 T << 1; docs/control.md
+// derives them). The error dynamics are (s + w0)^3; the estimator tracks constant-
+// acceleration motion with zero steady-state error (no lag for q, qd, qdd on a
+// parabola). For a constant jerk j the steady-state lags are
+//   q: j / w0^3,   qd: 3 j / w0^2,   qdd: 3 j / w0.
+// For a sinusoid A sin(w t) the error amplitudes are
+//   q:   A w^3 / (w^2 + w0^2)^(3/2)
+//   qd:  A w^3 sqrt(w^2 + 9 w0^2) / (w^2 + w0^2)^(3/2)
+//   qdd: A w^3 sqrt((3 w0^2 - w^2)^2 + 9 w0^2 w^2) / (w^2 + w0^2)^(3/2)
+// The velocity estimate's -3 dB frequency is 1.64 w0 (it peaks +2.3 dB near 0.58 w0).
+// White measurement noise sigma (quantisation step Q gives sigma = Q / sqrt(12)) reaches
+// the estimates as   sigma_qd = sigma sqrt(1.75 T w0^3),  sigma_qdd = sigma sqrt(0.1875 T w0^5).
+//
+// A joint without a fresh sample this tick is predicted only. A sample whose
+// innovation |r| exceeds max_step is rejected (counted) and the joint predicted only;
+// max_consecutive_rejects rejections in a row mark the joint lost (the fault state
+// machine's business). A joint starts at its first accepted sample with qd = qdd = 0.
+#include <cmath>
+#include <cstdint>
+
+#include "boomrt/control/joint_mask.hpp"
+#include "boomrt/core/types.hpp"
+
+namespace boomrt::control {
+
+template <typename S, int N>
+struct EstimatorConfig {
+  VecN<S, N> bandwidth_hz = VecN<S, N>::Constant(S(20));  // pole frequency w0 / 2 pi
+  VecN<S, N> max_step = VecN<S, N>::Constant(S(0.05));    // largest plausible innovation [rad] or [m]
+  std::uint32_t max_consecutive_rejects = 50;
+};
+
+enum class EstimatorConfigError : unsigned char {
+  kOk,
+  kBandwidthNotPositive,   // or not finite
+  kMaxStepNotPositive,     // or not finite
+  kMaxRejectsZero,
+};
+
+// Worst condition of the tick, in increasing order of severity.
+enum class EstimatorStatus : unsigned char {
+  kOk,               // every joint had a fresh, accepted sample
+  kPredicted,        // some joint had no fresh sample and was predicted only
+  kRejected,         // some sample was rejected (jump or non-finite)
+  kNotInitialized,   // some joint has had no accepted sample yet
+  kLost,             // some joint has been rejected max_consecutive_rejects times in a row
+  kBadDt,            // dt not finite or not positive: nothing was done
+};
+
+template <typename S, int N>
+struct JointState {
+  VecN<S, N> q = VecN<S, N>::Zero();    // [rad] or [m]
+  VecN<S, N> qd = VecN<S, N>::Zero();   // [rad/s] or [m/s]
+  VecN<S, N> qdd = VecN<S, N>::Zero();  // [rad/s^2] or [m/s^2]
+};
+
+struct EstimatorReport {
+  EstimatorStatus status = EstimatorStatus::kNotInitialized;
+  JointMask predicted = 0;  // no fresh sample this tick
+  JointMask rejected = 0;   // sample refused this tick
+  JointMask lost = 0;       // too many rejections in a row
+};
+
+// Monotonic counters (telemetry).
+struct EstimatorCounters {
+  std::uint32_t samples_accepted = 0;
+  std::uint32_t samples_missed = 0;
+  std::uint32_t rejected_jump = 0;
+  std::uint32_t rejected_non_finite = 0;
+  std::uint32_t bad_dt = 0;
+};
+
+template <typename S>
+struct AbgGains {
+  S alpha = S(0);
+  S beta = S(0);
+  S gamma = S(0);
+};
+
+// Gains for all three poles at theta = exp(-2 pi bandwidth_hz dt).
+template <typename S>
+AbgGains<S> critically_damped_gains(S bandwidth_hz, S dt_s) {
+  const S theta = std::exp(-S(2) * S(3.14159265358979323846) * bandwidth_hz * dt_s);
+  const S om = S(1) - theta;
+  AbgGains<S> g;
+  g.alpha = S(1) - theta * theta * theta;
+  g.beta = S(1.5) * om * om * (S(1) + theta);
+  g.gamma = S(0.5) * om * om * om;
+  return g;
+}
+
+template <typename S, int N>
+EstimatorConfigError validate(const EstimatorConfig<S, N>& c) {
+  for (int i = 0; i < N; ++i) {
+    if (!is_finite(c.bandwidth_hz[i]) || !(c.bandwidth_hz[i] > S(0))) {
+      return EstimatorConfigError::kBandwidthNotPositive;
+    }
+    if (!is_finite(c.max_step[i]) || !(c.max_step[i] > S(0))) {
+      return EstimatorConfigError::kMaxStepNotPositive;
+    }
+  }
+  if (c.max_consecutive_rejects == 0) return EstimatorConfigError::kMaxRejectsZero;
+  return EstimatorConfigError::kOk;
+}
+
+inline const char* to_string(EstimatorConfigError e) {
+  switch (e) {
+    case EstimatorConfigError::kOk: return "ok";
+    case EstimatorConfigError::kBandwidthNotPositive: return "estimator bandwidth_hz must be finite and > 0";
+    case EstimatorConfigError::kMaxStepNotPositive: return "estimator max_step must be finite and > 0";
+    case EstimatorConfigError::kMaxRejectsZero: return "estimator max_consecutive_rejects must be >= 1";
+  }
+  return "unknown estimator config error";
+}
+
+inline const char* to_string(EstimatorStatus s) {
+  switch (s) {
+    case EstimatorStatus::kOk: return "ok";
+    case EstimatorStatus::kPredicted: return "predicted (sample missing)";
+    case EstimatorStatus::kRejected: return "sample rejected";
+    case EstimatorStatus::kNotInitialized: return "not initialized";
+    case EstimatorStatus::kLost: return "joint lost (rejections in a row)";
+    case EstimatorStatus::kBadDt: return "bad dt";
+  }
+  return "unknown estimator status";
+}
+
+template <typename S, int N>
+class JointEstimator {
+ public:
+  // The config must pass validate(); configure() returns its verdict and keeps the
+  // previous config on error.
+  EstimatorConfigError configure(const EstimatorConfig<S, N>& config) {
+    const EstimatorConfigError e = validate(config);
+    if (e != EstimatorConfigError::kOk) return e;
+    config_ = config;
+    dt_cached_s_ = S(-1);  // gains recomputed on the next step
+    return e;
+  }
+
+  // Forget the state: every joint waits for its first sample again.
+  void reset() {
+    state_ = JointState<S, N>{};
+    initialized_ = 0;
+    lost_ = 0;
+    for (int i = 0; i < N; ++i) consecutive_rejects_[static_cast<unsigned>(i)] = 0;
+  }
+
+  // One tick. q_meas[i] is used only where `fresh` has bit i set. Constant cost:
+  // one pass over the joints, no data-dependent loops.
+  EstimatorReport step(const VecN<S, N>& q_meas, JointMask fresh, S dt_s) {
+    EstimatorReport rep;
+    if (!is_finite(dt_s) || !(dt_s > S(0))) {
+      ++counters_.bad_dt;
+      rep.status = EstimatorStatus::kBadDt;
+      rep.lost = lost_;
+      return rep;
+    }
+    if (dt_s != dt_cached_s_) update_gains(dt_s);
+    const S T = dt_s;
+    const S half_T2 = S(0.5) * T * T;
+    for (int i = 0; i < N; ++i) {
+      const unsigned u = static_cast<unsigned>(i);
+      const JointMask bit = joint_bit(i);
+      const bool has_sample = (fresh & bit) != 0U;
+      const S y = q_meas[i];
+      if (!has_sample) {
+        ++counters_.samples_missed;
+        rep.predicted |= bit;
+      }
+      if ((initialized_ & bit) == 0U) {
+        // Waiting for the first sample: take it as it is.
+        if (has_sample && is_finite(y)) {
+          state_.q[i] = y;
+          state_.qd[i] = S(0);
+          state_.qdd[i] = S(0);
+          initialized_ |= bit;
+          ++counters_.samples_accepted;
+        } else if (has_sample) {
+          ++counters_.rejected_non_finite;
+          rep.rejected |= bit;
+        }
+        continue;
+      }
+      // Predict.
+      const S q_pred = state_.q[i] + T * state_.qd[i] + half_T2 * state_.qdd[i];
+      const S qd_pred = state_.qd[i] + T * state_.qdd[i];
+      const S qdd_pred = state_.qdd[i];
+      const S r = y - q_pred;
+      bool accept = has_sample;
+      if (has_sample && !is_finite(y)) {
+        ++counters_.rejected_non_finite;
+        accept = false;
+      } else if (has_sample && std::fabs(r) > config_.max_step[i]) {
+        ++counters_.rejected_jump;
+        accept = false;
+      }
+      if (has_sample && !accept) {
+        rep.rejected |= bit;
+        if (consecutive_rejects_[u] < config_.max_consecutive_rejects) ++consecutive_rejects_[u];
+        if (consecutive_rejects_[u] >= config_.max_consecutive_rejects) lost_ |= bit;
+      }
+      const AbgGains<S>& g = gains_[u];
+      const S rr = accept ? r : S(0);
+      state_.q[i] = q_pred + g.alpha * rr;
+      state_.qd[i] = qd_pred + beta_over_T_[u] * rr;
+      state_.qdd[i] = qdd_pred + two_gamma_over_T2_[u] * rr;
+      if (accept) {
+        ++counters_.samples_accepted;
+        consecutive_rejects_[u] = 0;
+        lost_ &= ~bit;
+      }
+    }
+    rep.lost = lost_;
+    if (lost_ != 0U) {
+      rep.status = EstimatorStatus::kLost;
+    } else if (initialized_ != all_joints<N>()) {
+      rep.status = EstimatorStatus::kNotInitialized;
+    } else if (rep.rejected != 0U) {
+      rep.status = EstimatorStatus::kRejected;
+    } else if (rep.predicted != 0U) {
+      rep.status = EstimatorStatus::kPredicted;
+    } else {
+      rep.status = EstimatorStatus::kOk;
+    }
+    return rep;
+  }
+
+  const JointState<S, N>& state() const { return state_; }
+  const EstimatorCounters& counters() const { return counters_; }
+  const EstimatorConfig<S, N>& config() const { return config_; }
+  const AbgGains<S>& gains(int joint) const { return gains_[static_cast<unsigned>(joint)]; }
+  JointMask initialized() const { return initialized_; }
+
+ private:
+  void update_gains(S dt_s) {
+    for (int i = 0; i < N; ++i) {
+      const unsigned u = static_cast<unsigned>(i);
+      gains_[u] = critically_damped_gains(config_.bandwidth_hz[i], dt_s);
+      beta_over_T_[u] = gains_[u].beta / dt_s;
+      two_gamma_over_T2_[u] = S(2) * gains_[u].gamma / (dt_s * dt_s);
+    }
+    dt_cached_s_ = dt_s;
+  }
+
+  EstimatorConfig<S, N> config_{};
+  JointState<S, N> state_{};
+  EstimatorCounters counters_{};
+  AbgGains<S> gains_[N]{};
+  S beta_over_T_[N]{};
+  S two_gamma_over_T2_[N]{};
+  std::uint32_t consecutive_rejects_[N]{};
+  S dt_cached_s_ = S(-1);
+  JointMask initialized_ = 0;
+  JointMask lost_ = 0;
+};
+
+}  // namespace boomrt::control
