@@ -1,0 +1,88 @@
+#pragma once
+// Receive state of one message: an E2E receiver per frame, the sample assembler,
+// the last complete value and when it arrived. Fixed size, no heap.
+#include <array>
+#include <cstdint>
+
+#include "boomrt/can/e2e_receiver.hpp"
+#include "boomrt/can/message_codec.hpp"
+#include "boomrt/can/sample_assembler.hpp"
+
+namespace boomrt::can {
+
+template <class M>
+class MessageSlot {
+ public:
+  using Message = M;
+  using Value = typename M::Value;
+  static constexpr unsigned kFrames = M::kSpec.frames;
+
+  void configure(const CanAddressing& a, const E2EReceiverConfig& cfg, std::uint64_t now_us) {
+    for (unsigned k = 0; k < kFrames; ++k) {
+      rx_[k].configure(frame_id(M::kSpec, a, k), data_id(M::kSpec, k), cfg, now_us);
+    }
+    assembler_.reset();
+    fresh_ = false;
+    have_value_ = false;
+  }
+
+  // Decodes and classifies a frame already routed to this message. `sample_complete`
+  // is set when the frame completed a sample (the value was updated).
+  E2EStatus receive(const Frame& f, const CanAddressing& a, std::uint64_t now_us,
+                    CodecCounters& codec, DecodeStatus& decode_status, FrameInfo& info,
+                    bool& sample_complete) {
+    sample_complete = false;
+    Value tmp = staging_;
+    decode_status = decode<M>(f, a, tmp, info, codec);
+    // Which receiver judges a frame that did not decode: its own if its id is one
+    // of ours, else frame 0's (the dispatcher routed it here by group extension).
+    const int k = match_frame(M::kSpec, a, f.id);
+    const unsigned index = k < 0 ? 0U : static_cast<unsigned>(k);
+    const E2EStatus st = rx_[index].on_checked(decode_status, alive_counter(f), now_us);
+    if (!usable(st)) return st;
+    staging_ = tmp;
+    if (assembler_.add(index, info.alive_counter)) {
+      value_ = staging_;
+      value_time_us_ = now_us;
+      fresh_ = true;
+      have_value_ = true;
+      sample_complete = true;
+    }
+    return st;
+  }
+
+  // Once per cycle: kTimeout when any frame has timed out, kOk when a complete
+  // sample arrived since the last poll, else kNoNewData.
+  E2EStatus poll(std::uint64_t now_us) {
+    bool timeout = false;
+    for (unsigned k = 0; k < kFrames; ++k) {
+      if (rx_[k].poll(now_us) == E2EStatus::kTimeout) timeout = true;
+    }
+    if (timeout) {
+      fresh_ = false;
+      return E2EStatus::kTimeout;
+    }
+    if (fresh_) {
+      fresh_ = false;
+      return E2EStatus::kOk;
+    }
+    return E2EStatus::kNoNewData;
+  }
+
+  const Value& value() const { return value_; }
+  bool has_value() const { return have_value_; }
+  std::uint64_t value_time_us() const { return value_time_us_; }
+  const E2EReceiver& receiver(unsigned frame_index) const { return rx_[frame_index]; }
+  const SampleAssembler<kFrames>& assembler() const { return assembler_; }
+
+ private:
+  std::array<E2EReceiver, kFrames> rx_{};
+  SampleAssembler<kFrames> assembler_{};
+  Value staging_{};
+  Value value_{};
+  std::uint64_t value_time_us_ = 0;
+  bool fresh_ = false;
+  bool have_value_ = false;
+};
+
+}  // namespace boomrt::can

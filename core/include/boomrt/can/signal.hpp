@@ -1,0 +1,108 @@
+#pragma once
+// A signal inside an 8-byte payload, as the DBC file describes it: Intel byte
+// order (little-endian, start bit = the least significant bit, DBC "@1"), length,
+// sign, physical = raw * factor + offset, physical range [min, max].
+// Encoding clamps to the range and says so; NaN is refused, never encoded.
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "boomrt/can/status.hpp"
+
+namespace boomrt::can {
+
+struct SignalSpec {
+  std::uint8_t start_bit;  // 0..63, least significant bit of the raw value
+  std::uint8_t length;     // 1..32 bits
+  bool is_signed;          // two's complement raw value
+  double factor;
+  double offset;
+  double min;              // physical range; lies inside what the raw bits hold
+  double max;
+};
+
+using Payload = std::array<std::uint8_t, 8>;
+
+constexpr void put_bits(Payload& d, unsigned start, unsigned length, std::uint64_t raw) {
+  for (unsigned i = 0; i < length; ++i) {
+    const unsigned bit = start + i;
+    const auto mask = static_cast<std::uint8_t>(1U << (bit % 8U));
+    if (((raw >> i) & 1U) != 0) {
+      d[bit / 8U] = static_cast<std::uint8_t>(d[bit / 8U] | mask);
+    } else {
+      d[bit / 8U] = static_cast<std::uint8_t>(d[bit / 8U] & static_cast<std::uint8_t>(~mask));
+    }
+  }
+}
+
+constexpr std::uint64_t get_bits(const Payload& d, unsigned start, unsigned length) {
+  std::uint64_t raw = 0;
+  for (unsigned i = 0; i < length; ++i) {
+    const unsigned bit = start + i;
+    raw |= static_cast<std::uint64_t>((d[bit / 8U] >> (bit % 8U)) & 1U) << i;
+  }
+  return raw;
+}
+
+// Raw value of a signal, sign-extended when the signal is signed.
+constexpr std::int64_t get_raw(const Payload& d, const SignalSpec& s) {
+  const std::uint64_t u = get_bits(d, s.start_bit, s.length);
+  if (s.is_signed && ((u >> (s.length - 1U)) & 1U) != 0) {
+    return static_cast<std::int64_t>(u) - (std::int64_t{1} << s.length);
+  }
+  return static_cast<std::int64_t>(u);
+}
+
+constexpr void put_raw(Payload& d, const SignalSpec& s, std::int64_t raw) {
+  put_bits(d, s.start_bit, s.length, static_cast<std::uint64_t>(raw));
+}
+
+// Encodes a physical value. Returns kSaturated when it was clamped to [min, max]
+// (infinities included), kRefusedNaN (payload untouched) for NaN.
+template <typename S>
+EncodeStatus put_physical(Payload& d, const SignalSpec& s, S value) {
+  if (std::isnan(value)) return EncodeStatus::kRefusedNaN;
+  EncodeStatus st = EncodeStatus::kOk;
+  const S lo = static_cast<S>(s.min);
+  const S hi = static_cast<S>(s.max);
+  if (value < lo) {
+    value = lo;
+    st = EncodeStatus::kSaturated;
+  } else if (value > hi) {
+    value = hi;
+    st = EncodeStatus::kSaturated;
+  }
+  // Rounding in double keeps 24-bit raw values exact for float inputs too.
+  const double scaled = (static_cast<double>(value) - s.offset) / s.factor;
+  std::int64_t raw = std::llround(scaled);
+  const std::int64_t raw_lo = std::llround((s.min - s.offset) / s.factor);
+  const std::int64_t raw_hi = std::llround((s.max - s.offset) / s.factor);
+  if (raw < raw_lo) raw = raw_lo;
+  if (raw > raw_hi) raw = raw_hi;
+  put_raw(d, s, raw);
+  return st;
+}
+
+// Decodes a physical value; a raw value beyond [min, max] is clamped and sets
+// out_of_range (the sender never writes one: it means a foreign or broken sender).
+template <typename S>
+S get_physical(const Payload& d, const SignalSpec& s, bool& out_of_range) {
+  double v = static_cast<double>(get_raw(d, s)) * s.factor + s.offset;
+  // Half a step of slack: min/max are rounded to raw steps on the encode side.
+  const double slack = 0.5 * s.factor;
+  if (v < s.min - slack) {
+    v = s.min;
+    out_of_range = true;
+  } else if (v > s.max + slack) {
+    v = s.max;
+    out_of_range = true;
+  }
+  return static_cast<S>(v);
+}
+
+// Worst of two encode results: refusals beat saturation beats ok.
+constexpr EncodeStatus worst(EncodeStatus a, EncodeStatus b) {
+  return static_cast<std::uint8_t>(a) >= static_cast<std::uint8_t>(b) ? a : b;
+}
+
+}  // namespace boomrt::can
