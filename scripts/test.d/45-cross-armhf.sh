@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# arm-linux-gnueabihf cross build of the whole tree (preset armhf; benchmarks off)
+# and its ctest suite run under qemu-arm through CMAKE_CROSSCOMPILING_EMULATOR.
+# hil and slow labels are excluded (qemu-user cannot reach vcan).
+set -euo pipefail
+: "${BOOMRT_ROOT:=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
+: "${BOOMRT_JOBS:=$(nproc)}"
+cd "$BOOMRT_ROOT"
+exec bash toolchains/cross-test.sh armhf armhf ARM qemu-arm
