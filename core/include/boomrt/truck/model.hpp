@@ -1,0 +1,57 @@
+#pragma once
+// The truck's immutable model: per-corner geometry and rates, the static preloads
+// of the reference state, and the wheel polygon, precomputed once by build_truck().
+//
+// Reference state (all TruckState members zero): the truck without the boom at rest
+// on level, flat ground. Every height in TruckState is measured from there (z up),
+// so the spring and tire forces are the reference preloads plus the linear terms.
+#include <array>
+
+#include "boomrt/core/types.hpp"
+#include "boomrt/truck/corner.hpp"
+#include "boomrt/truck/params.hpp"
+
+namespace boomrt {
+namespace truck {
+
+template <typename S>
+using Corners = std::array<S, kCorners>;
+
+template <typename S>
+struct TruckModel {
+  TruckParams<S> params{};
+
+  // Corner i at (x_i, y_i) from the sprung CG, truck axes: x = +a front, -b rear,
+  // y = +t/2 left, -t/2 right. Contact patches lie cg_height below the CG.
+  Corners<S> x_m{};
+  Corners<S> y_m{};
+  Corners<S> unsprung_mass_kg{};
+  Corners<S> spring_rate_Npm{};
+  Corners<S> damping_Nspm{};
+  Corners<S> tire_rate_Npm{};
+  Corners<S> tire_damping_Nspm{};
+  Corners<S> series_rate_Npm{};        // k_s k_t / (k_s + k_t)
+  Corners<S> spring_share{};           // k_s / (k_s + k_t)
+
+  // Reference preloads (reference state, level ground, no boom): suspension force
+  // on the body and tire normal load, both positive when compressed.
+  Corners<S> spring_preload_N{};
+  Corners<S> static_load_N{};          // = the tire preload N0_i
+
+  S sprung_mass_kg = S(0);
+  S roll_inertia_kgm2 = S(0);
+  S pitch_inertia_kgm2 = S(0);
+  S cg_height_m = S(0);
+  S unsprung_total_kg = S(0);
+  S vehicle_mass_kg = S(0);            // sprung + four unsprung
+  S gravity_mps2 = S(9.80665);
+
+  // Wheel polygon (ground plane, x-y): per edge the inward unit normal and the
+  // edge's signed offset, so that  n . p - offset  is the distance inside.
+  std::array<S, kEdges> edge_normal_x{};
+  std::array<S, kEdges> edge_normal_y{};
+  std::array<S, kEdges> edge_offset_m{};
+};
+
+}  // namespace truck
+}  // namespace boomrt

@@ -1,0 +1,178 @@
+#pragma once
+// Tip-over stability measures of the truck carrying the boom.
+//  (a) min_load_ratio: the smallest wheel load over that wheel's static load with
+//      the boom removed (level ground), 1 = as parked, 0 = lifted.
+//  (b) the centre of pressure of the ground loads and its distance inside the
+//      wheel polygon: min over edges of the signed distance to the edge's line,
+//      positive inside, negative outside.
+//  (c) the force-angle stability measure (Papadopoulos and Rey, ICRA 1996): for
+//      each tipping axis (polygon edge, at the ground), the angle between the net
+//      force f* (the net non-support force on the vehicle, its moment about the
+//      axis folded in as an equivalent couple) and the axis normal l from the
+//      reference point to the axis; beta = min over edges of theta_i * |f_r|.
+//      Positive is stable, zero is the onset of tip-over about that edge.
+// The reference point is the sprung CG, where the boom's CG wrench is given; the
+// net force is the truck's weight plus the boom's force and the net moment is the
+// boom's moment plus the unsprung weights' moment. That is the combined truck+boom
+// system, whose moment about every tipping axis this reproduces exactly, so beta
+// changes sign exactly when the centre of pressure crosses that edge.
+#include <cmath>
+#include <limits>
+
+#include "boomrt/core/types.hpp"
+#include "boomrt/truck/corner.hpp"
+#include "boomrt/truck/model.hpp"
+#include "boomrt/truck/state.hpp"
+
+namespace boomrt {
+namespace truck {
+
+// A measure below its threshold raises tip_over_imminent.
+template <typename S>
+struct StabilityThresholds {
+  S min_load_ratio = S(0.10);
+  S min_cop_margin_m = S(0.10);
+  S min_force_angle_Nrad = S(2000);  // about 0.035 rad at the default truck's weight
+};
+
+template <typename S>
+struct Stability {
+  S min_load_ratio = S(0);
+  Corner min_load_corner = Corner::kFrontLeft;
+  S cop_x_m = S(0);                   // centre of pressure, truck axes, ground plane
+  S cop_y_m = S(0);
+  S cop_margin_m = S(0);              // signed distance inside the wheel polygon
+  Edge cop_edge = Edge::kNone;        // edge nearest the centre of pressure
+  S force_angle_Nrad = S(0);          // beta = min theta_i |f_r|
+  S force_angle_rad = S(0);           // min theta_i
+  Edge critical_edge = Edge::kNone;   // edge of the minimum force angle
+  std::array<S, kEdges> edge_angle_rad{};  // theta_i per edge (front, left, rear, right)
+  bool tip_over = false;              // no equilibrium: CoP outside or beta < 0
+  bool tip_over_imminent = false;     // tip_over, or a measure below its threshold
+};
+
+namespace detail {
+
+template <typename S>
+void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_m, S cop_y_m,
+                    bool cop_valid, const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
+                    const StabilityThresholds<S>& thr, Stability<S>& st) {
+  // (a) load ratio.
+  st.min_load_ratio = std::numeric_limits<S>::max();
+  for (std::size_t i = 0; i < kCorners; ++i) {
+    const S r = loads.load_N[i] / m.static_load_N[i];
+    if (r < st.min_load_ratio) {
+      st.min_load_ratio = r;
+      st.min_load_corner = static_cast<Corner>(i);
+    }
+  }
+  // (b) centre of pressure margin.
+  st.cop_x_m = cop_x_m;
+  st.cop_y_m = cop_y_m;
+  st.cop_margin_m = std::numeric_limits<S>::max();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const S d = m.edge_normal_x[e] * cop_x_m + m.edge_normal_y[e] * cop_y_m - m.edge_offset_m[e];
+    if (d < st.cop_margin_m) {
+      st.cop_margin_m = d;
+      st.cop_edge = static_cast<Edge>(e);
+    }
+  }
+  if (!cop_valid) {
+    // Nothing pushes the truck onto the ground: no centre of pressure exists.
+    st.cop_margin_m = -std::numeric_limits<S>::max();
+    st.cop_edge = Edge::kNone;
+  }
+  // (c) force angle.
+  const S h = m.cg_height_m;
+  const Vec3<S> f_r = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
+  Vec3<S> n_r = cg_wrench.moment_Nm;
+  for (std::size_t i = 0; i < kCorners; ++i) {
+    n_r += Vec3<S>(m.x_m[i], m.y_m[i], -h).cross(m.unsprung_mass_kg[i] * gravity_mps2);
+  }
+  const S f_norm = f_r.norm();
+  st.force_angle_rad = std::numeric_limits<S>::max();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const std::size_t a = index(edge_start(static_cast<Edge>(e)));
+    const std::size_t b = index(edge_end(static_cast<Edge>(e)));
+    const Vec3<S> pa(m.x_m[a], m.y_m[a], -h);
+    const Vec3<S> pb(m.x_m[b], m.y_m[b], -h);
+    const Vec3<S> axis = (pb - pa).normalized();
+    const Vec3<S> l = pb - axis.dot(pb) * axis;  // reference point (origin) to the axis
+    const S l_norm = l.norm();
+    const Vec3<S> f_perp = f_r - axis.dot(f_r) * axis;
+    const Vec3<S> n_axis = axis.dot(n_r) * axis;
+    const Vec3<S> f_star = f_perp + (l / l_norm).cross(n_axis) / l_norm;
+    // In the plane normal to the axis: u outward (horizontal), w up. Stable when
+    // f* points inside l, i.e. the 2-D cross product l x f* is negative.
+    const S out_x = -m.edge_normal_x[e], out_y = -m.edge_normal_y[e];
+    const S l_u = l.x() * out_x + l.y() * out_y, l_w = l.z();
+    const S f_u = f_star.x() * out_x + f_star.y() * out_y, f_w = f_star.z();
+    const S cross = l_u * f_w - l_w * f_u;
+    const S theta = std::atan2(-cross, l_u * f_u + l_w * f_w);
+    st.edge_angle_rad[e] = theta;
+    if (theta < st.force_angle_rad) {
+      st.force_angle_rad = theta;
+      st.critical_edge = static_cast<Edge>(e);
+    }
+  }
+  st.force_angle_Nrad = st.force_angle_rad * f_norm;
+  st.tip_over = st.tip_over || st.cop_margin_m < S(0) || st.force_angle_Nrad < S(0);
+  st.tip_over_imminent = st.tip_over || st.min_load_ratio < thr.min_load_ratio ||
+                         st.cop_margin_m < thr.min_cop_margin_m ||
+                         st.force_angle_Nrad < thr.min_force_angle_Nrad;
+}
+
+}  // namespace detail
+
+// The centre of pressure that the applied loads require, from the whole vehicle's
+// vertical force and moment balance about the CG (valid whether or not the truck
+// can stand: outside the polygon it says where it would have to be):
+//   sum N         = -F_z - m_v g_z
+//   sum y_i N_i   = -M_x + h (F_y + m_s g_y) - g_z sum y_i m_u,i
+//   sum x_i N_i   =  M_y + h (F_x + m_s g_x) - g_z sum x_i m_u,i
+// Returns false when the loads would lift the whole truck (sum N <= 0).
+template <typename S>
+bool applied_centre_of_pressure(const TruckModel<S>& m, const Wrench<S>& w,
+                                const Vec3<S>& gravity_mps2, S& cop_x_m, S& cop_y_m,
+                                S& total_load_N) {
+  const S gz = gravity_mps2.z();
+  const S h = m.cg_height_m;
+  S sum_xm = S(0), sum_ym = S(0);
+  for (std::size_t i = 0; i < kCorners; ++i) {
+    sum_xm += m.x_m[i] * m.unsprung_mass_kg[i];
+    sum_ym += m.y_m[i] * m.unsprung_mass_kg[i];
+  }
+  total_load_N = -w.force_N.z() - m.vehicle_mass_kg * gz;
+  const S my = w.moment_Nm.y() + h * (w.force_N.x() + m.sprung_mass_kg * gravity_mps2.x()) - gz * sum_xm;
+  const S mx = -w.moment_Nm.x() + h * (w.force_N.y() + m.sprung_mass_kg * gravity_mps2.y()) - gz * sum_ym;
+  if (!(total_load_N > S(0))) {
+    cop_x_m = S(0);
+    cop_y_m = S(0);
+    return false;
+  }
+  cop_x_m = my / total_load_N;
+  cop_y_m = mx / total_load_N;
+  return true;
+}
+
+// Stability of the present tick from measured or simulated wheel loads (the CoP
+// is the loads' own), with the CG wrench and gravity of the same tick.
+template <typename S>
+Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loads,
+                                const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
+                                const StabilityThresholds<S>& thr) {
+  Stability<S> st;
+  S sx = S(0), sy = S(0), sn = S(0);
+  for (std::size_t i = 0; i < kCorners; ++i) {
+    sx += m.x_m[i] * loads.load_N[i];
+    sy += m.y_m[i] * loads.load_N[i];
+    sn += loads.load_N[i];
+  }
+  const bool valid = sn > S(0);
+  detail::fill_stability(m, loads, valid ? sx / sn : S(0), valid ? sy / sn : S(0), valid,
+                         cg_wrench, gravity_mps2, thr, st);
+  return st;
+}
+
+}  // namespace truck
+}  // namespace boomrt
