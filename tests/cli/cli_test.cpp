@@ -1,0 +1,157 @@
+// `boomrt dynamics` as a user runs it: both spellings of negative values, JSON at
+// full precision equal to the library's own numbers, and clear errors (exit 2) for
+// wrong lengths, non-numbers and out-of-limit joints.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/core/boom.hpp"
+#include "run_cli.hpp"
+
+namespace boomrt::test {
+namespace {
+
+const std::string kConfig = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
+const std::string kPaper = std::string(BOOMRT_SOURCE_DIR) + "/config/paper_4joint.toml";
+
+// The numbers of the JSON array under "key" (the first match of "key":[...]).
+std::vector<double> json_array(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":\\[([^\\]]*)\\]");
+  std::smatch m;
+  std::vector<double> out;
+  if (!std::regex_search(json, m, re)) return out;
+  const std::string body = m[1];
+  std::size_t start = 0;
+  while (start < body.size()) {
+    std::size_t comma = body.find(',', start);
+    if (comma == std::string::npos) comma = body.size();
+    out.push_back(std::strtod(body.substr(start, comma - start).c_str(), nullptr));
+    start = comma + 1;
+  }
+  return out;
+}
+
+template <int N>
+Model<double, N> load(const std::string& path) {
+  config::MachineConfig<N> cfg;
+  config::ConfigError err;
+  EXPECT_TRUE(config::load_machine<N>(path, cfg, err)) << err.to_string();
+  Model<double, N> m;
+  EXPECT_TRUE(build_model(cfg.boom, m).ok());
+  return m;
+}
+
+TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
+  const CliResult r = run_cli("dynamics --config '" + kConfig +
+                              "' --q -0.2,0.5,0.3,0.6,0.4 --qd 0.1,-0.2,0.3,0.05,0.2 --qdd=0.5,-0.5,0.2,0.1,-0.3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "exactly one JSON object on one line";
+  EXPECT_EQ(r.out.front(), '{');
+  const Model<double, 5> m = load<5>(kConfig);
+  Data<double, 5> data;
+  VecN<double, 5> q, qd, qdd;
+  q << -0.2, 0.5, 0.3, 0.6, 0.4;
+  qd << 0.1, -0.2, 0.3, 0.05, 0.2;
+  qdd << 0.5, -0.5, 0.2, 0.1, -0.3;
+  const VecN<double, 5> tau = rnea(m, data, q, qd, qdd);
+  const Wrench<double> mount = mount_wrench(data);
+  const Wrench<double> cg = cg_wrench(m, mount);
+  const std::vector<double> jtau = json_array(r.out, "tau");
+  ASSERT_EQ(jtau.size(), 5u) << r.out;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(jtau[static_cast<std::size_t>(i)], tau[i]) << "tau " << i;
+  const std::size_t mw = r.out.find("\"mount_wrench\"");
+  const std::size_t cw = r.out.find("\"cg_wrench\"");
+  ASSERT_NE(mw, std::string::npos);
+  ASSERT_NE(cw, std::string::npos);
+  const std::vector<double> mf = json_array(r.out.substr(mw), "force");
+  const std::vector<double> mm = json_array(r.out.substr(mw), "moment");
+  const std::vector<double> cf = json_array(r.out.substr(cw), "force");
+  const std::vector<double> cm = json_array(r.out.substr(cw), "moment");
+  ASSERT_EQ(mf.size(), 3u);
+  ASSERT_EQ(cm.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(mf[i], mount.force_N[static_cast<Eigen::Index>(i)]);
+    EXPECT_EQ(mm[i], mount.moment_Nm[static_cast<Eigen::Index>(i)]);
+    EXPECT_EQ(cf[i], cg.force_N[static_cast<Eigen::Index>(i)]);
+    EXPECT_EQ(cm[i], cg.moment_Nm[static_cast<Eigen::Index>(i)]);
+  }
+}
+
+TEST(Cli, NegativeValuesWorkInBothSpellings) {
+  const CliResult a = run_cli("dynamics --config '" + kConfig + "' --q -0.2,0.5,0.3,0.6,0.4 --json");
+  const CliResult b = run_cli("dynamics --config '" + kConfig + "' --q=-0.2,0.5,0.3,0.6,0.4 --json");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_EQ(json_array(a.out, "q").at(0), -0.2);
+}
+
+TEST(Cli, FourJointConfigUsesTheFourJointModel) {
+  const CliResult r = run_cli("dynamics --config '" + kPaper + "' --q 0,0.261799,0,0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Model<double, 4> m = load<4>(kPaper);
+  Data<double, 4> data;
+  VecN<double, 4> q(0, 0.261799, 0, 0);
+  const VecN<double, 4> tau = rnea(m, data, q, VecN<double, 4>::Zero().eval(), VecN<double, 4>::Zero().eval());
+  const std::vector<double> jtau = json_array(r.out, "tau");
+  ASSERT_EQ(jtau.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(jtau[static_cast<std::size_t>(i)], tau[i]);
+}
+
+TEST(Cli, TableOutputNamesJointsAndWrenches) {
+  const CliResult r = run_cli("dynamics --config '" + kConfig + "' --q 0,0.261799,0,0,0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* word : {"turntable", "lower_boom", "extension", "bucket", "mount wrench", "CG wrench"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+void expect_usage_error(const std::string& args, const std::string& message) {
+  const CliResult r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
+  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+}
+
+TEST(Cli, WrongVectorLengthIsAClearError) {
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,0", "--q: expected 5 comma-separated numbers, got 3");
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,0,0,0 --qd 1,2",
+                     "--qd: expected 5 comma-separated numbers, got 2");
+}
+
+TEST(Cli, NonNumbersAreRefused) {
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,abc,0,0,0", "--q: 'abc' is not a finite number (entry 2)");
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,nan,0,0,0", "'nan' is not a finite number");
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,,0,0", "'' is not a finite number (entry 3)");
+}
+
+TEST(Cli, OutOfLimitJointsFailUnlessAllowed) {
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,2.0,0,0,0",
+                     "--q entry 2 (lower_boom) = 2 is outside its limits");
+  const CliResult r = run_cli("dynamics --config '" + kConfig + "' --q 0,2.0,0,0,0 --allow-out-of-limits --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_EQ(json_array(r.out, "tau").size(), 5u);
+}
+
+TEST(Cli, UnknownOptionsAndMissingValuesAreRefused) {
+  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0,0,0,0 --frobnicate", "unknown option --frobnicate");
+  expect_usage_error("dynamics --config '" + kConfig + "' --q", "option --q needs a value");
+  expect_usage_error("dynamics --config '" + kConfig + "'", "--q is required");
+  expect_usage_error("nosuchcommand", "unknown command 'nosuchcommand'");
+}
+
+TEST(Cli, HelpOnEveryLevel) {
+  const CliResult top = run_cli("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("dynamics"), std::string::npos);
+  const CliResult sub = run_cli("dynamics --help");
+  EXPECT_EQ(sub.exit_code, 0);
+  EXPECT_NE(sub.out.find("--qdd"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace boomrt::test

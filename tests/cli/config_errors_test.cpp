@@ -1,0 +1,182 @@
+// Each kind of bad machine file gets one clear line naming the file, the line and
+// the key path, and exit code 2, from `boomrt dynamics` as a user runs it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "boomrt/config/machine_config.hpp"
+#include "run_cli.hpp"
+
+namespace boomrt::test {
+namespace {
+
+const std::string kDefault = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
+const char* kPose = "--q 0,0.261799,0,0,0";
+
+// The default file with the n-th occurrence (1-based) of `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to, int nth = 1) {
+  std::string text = read_file(kDefault);
+  std::size_t at = std::string::npos, pos = 0;
+  for (int i = 0; i < nth; ++i) {
+    at = text.find(from, pos);
+    if (at == std::string::npos) break;
+    pos = at + 1;
+  }
+  EXPECT_NE(at, std::string::npos) << "the default config no longer contains '" << from << "'";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+int line_of(const std::string& text, const std::string& needle, int nth = 1) {
+  std::size_t at = 0, pos = 0;
+  for (int i = 0; i < nth; ++i) {
+    at = text.find(needle, pos);
+    pos = at + 1;
+  }
+  int line = 1;
+  for (std::size_t i = 0; i < at && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
+}
+
+// Writes `text`, runs the tool on it, and expects exit 2 with exactly one line
+// "PATH:LINE: KEY: ...MESSAGE...".
+void expect_config_error(const std::string& name, const std::string& text, int line,
+                         const std::string& key, const std::string& message) {
+  const std::string path = write_temp(name + ".toml", text);
+  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const std::string prefix = path + ":" + std::to_string(line) + ": " + key + ": ";
+  EXPECT_NE(r.err.find(prefix), std::string::npos) << "stderr was: " << r.err << "expected prefix: " << prefix;
+  EXPECT_NE(r.err.find(message), std::string::npos) << "stderr was: " << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(ConfigErrors, DefaultConfigLoads) {
+  const CliResult r = run_cli("dynamics --config '" + kDefault + "' " + kPose);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST(ConfigErrors, MissingKeyNamesTheTableLine) {
+  const std::string text = edited("mass = 250.0                     # (A)\n", "");
+  expect_config_error("missing", text, line_of(text, "[[boom.joints]]", 2), "boom.joints[1].mass", "missing key");
+}
+
+TEST(ConfigErrors, UnknownKey) {
+  const std::string text = edited("mass = 250.0", "mass = 250.0\nmas = 3.0");
+  expect_config_error("unknown", text, line_of(text, "mas = 3.0"), "boom.joints[1].mas", "unknown key");
+}
+
+TEST(ConfigErrors, UnknownTopLevelTable) {
+  const std::string text = read_file(kDefault) + "\n[trailer]\nmass = 1.0\n";
+  expect_config_error("unknown_table", text, line_of(text, "[trailer]"), "trailer", "unknown key");
+}
+
+TEST(ConfigErrors, WrongType) {
+  const std::string text = edited("mass = 250.0", "mass = \"heavy\"");
+  expect_config_error("wrong_type", text, line_of(text, "mass = \"heavy\""), "boom.joints[1].mass",
+                      "expected a number, got a string");
+}
+
+TEST(ConfigErrors, NonFiniteNumber) {
+  const std::string text = edited("a = 2.534", "a = nan");
+  expect_config_error("nan", text, line_of(text, "a = nan"), "boom.joints[2].a", "not finite");
+  const std::string text2 = edited("sprung_mass = 5000.0", "sprung_mass = inf");
+  expect_config_error("inf", text2, line_of(text2, "sprung_mass = inf"), "truck.sprung_mass", "not finite");
+}
+
+TEST(ConfigErrors, NegativeOrZeroMass) {
+  const std::string text = edited("mass = 180.0", "mass = -180.0");
+  expect_config_error("negative_mass", text, line_of(text, "mass = -180.0"), "boom.joints[2].mass",
+                      "must be positive");
+  const std::string text2 = edited("mass = 180.0", "mass = 0");
+  expect_config_error("zero_mass", text2, line_of(text2, "mass = 0"), "boom.joints[2].mass", "must be positive");
+}
+
+TEST(ConfigErrors, InertiaNotPositiveDefinite) {
+  const std::string text = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [2.8125, -135.18, 135.18]");
+  expect_config_error("not_pd", text, line_of(text, "inertia = [2.8125, -135.18"), "boom.joints[1].inertia",
+                      "not positive definite");
+  // Six values whose products of inertia make the tensor indefinite.
+  const std::string text2 = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [10, 10, 10, 20, 0, 0]");
+  expect_config_error("not_pd6", text2, line_of(text2, "inertia = [10, 10, 10, 20"), "boom.joints[1].inertia",
+                      "not positive definite");
+}
+
+TEST(ConfigErrors, InertiaBreaksTheTriangleInequality) {
+  const std::string text = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [1.0, 1.0, 135.18]");
+  expect_config_error("triangle", text, line_of(text, "inertia = [1.0, 1.0, 135.18]"), "boom.joints[1].inertia",
+                      "triangle inequality");
+}
+
+TEST(ConfigErrors, ZeroLengthPrismaticAxis) {
+  const std::string text = edited("axis = [1.0, 0.0, 0.0]", "axis = [0.0, 0.0, 0.0]");
+  expect_config_error("axis", text, line_of(text, "axis = [0.0, 0.0, 0.0]"), "boom.joints[3].axis", "zero length");
+}
+
+TEST(ConfigErrors, LimitsWithMinAboveMax) {
+  const std::string text = edited("limits = [0.0, 1.2]", "limits = [1.2, 0.0]");
+  expect_config_error("limits", text, line_of(text, "limits = [1.2, 0.0]"), "boom.joints[3].limits", "min > max");
+}
+
+TEST(ConfigErrors, WrongVectorLength) {
+  const std::string text = edited("com = [1.267, 0.0, 0.0]", "com = [1.267, 0.0]");
+  expect_config_error("com_len", text, line_of(text, "com = [1.267, 0.0]"), "boom.joints[1].com",
+                      "expected 3 numbers, got 2");
+}
+
+TEST(ConfigErrors, GainCountMustMatchTheJoints) {
+  const std::string text = edited("kp = [95000.0, 85500.0, 62000.0, 40000.0, 37000.0]", "kp = [95000.0, 85500.0]");
+  expect_config_error("kp_len", text, line_of(text, "kp = [95000.0, 85500.0]"), "control.kp",
+                      "expected 5 numbers, got 2");
+}
+
+TEST(ConfigErrors, JointCountDifferentFromTheCompiledN) {
+  // The library refuses a file whose joint count is not the compiled N...
+  config::MachineConfig<5> cfg;
+  config::ConfigError err;
+  const std::string four = std::string(BOOMRT_SOURCE_DIR) + "/config/paper_4joint.toml";
+  EXPECT_FALSE(config::load_machine<5>(four, cfg, err));
+  EXPECT_EQ(err.key_path, "boom.joints");
+  EXPECT_NE(err.message.find("this build expects 5 joints, the file has 4"), std::string::npos) << err.message;
+  EXPECT_GT(err.line, 0);
+  // ...and the tool, built for 4 and 5 joints, refuses any other count.
+  std::string three = read_file(kDefault);
+  for (int k = 0; k < 2; ++k) {
+    const std::size_t a = three.find("[[boom.joints]]");
+    const std::size_t b = three.find("[[boom.joints]]", a + 1);
+    three.erase(a, b - a);
+  }
+  const std::string path = write_temp("three_joints.toml", three);
+  const CliResult r = run_cli("dynamics --config '" + path + "' --q 0,0,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ": boom.joints: 3 joints; this build supports booms of 4 or 5 joints"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(ConfigErrors, SyntaxErrorAndMissingFile) {
+  const std::string text = edited("mass = 250.0", "mass = = 250.0");
+  const std::string path = write_temp("syntax.toml", text);
+  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(path + ":" + std::to_string(line_of(text, "mass = = 250.0")) + ": TOML syntax error"),
+            std::string::npos)
+      << r.err;
+  const CliResult m = run_cli("dynamics --config /nonexistent/boom.toml " + std::string(kPose));
+  EXPECT_EQ(m.exit_code, 2);
+  EXPECT_NE(m.err.find("/nonexistent/boom.toml: cannot read file"), std::string::npos) << m.err;
+}
+
+TEST(ConfigErrors, NegativePayloadAndRevoluteAxis) {
+  const std::string text = edited("mass = 159.0", "mass = -1.0");
+  expect_config_error("payload", text, line_of(text, "mass = -1.0"), "boom.payload.mass", "must not be negative");
+  const std::string text2 = edited("theta = 0.0\nlimits = [0.0, 1.5707963267948966]",
+                                   "theta = 0.0\naxis = [1.0, 0.0, 0.0]\nlimits = [0.0, 1.5707963267948966]");
+  expect_config_error("revolute_axis", text2, line_of(text2, "axis = [1.0, 0.0, 0.0]"), "boom.joints[1].axis",
+                      "only prismatic joints take an axis");
+}
+
+}  // namespace
+}  // namespace boomrt::test

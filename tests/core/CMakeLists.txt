@@ -1,0 +1,16 @@
+# Core boom dynamics: cross-checks, properties, no-allocation and symbol checks.
+set(core_libs boomrt::config)
+
+if(orocos_kdl_FOUND)
+  boomrt_add_gtest(boomrt_kdl_crosscheck_test SOURCES kdl_crosscheck_test.cpp LIBS ${core_libs} ${orocos_kdl_LIBRARIES} LABELS unit crosscheck)
+  target_include_directories(boomrt_kdl_crosscheck_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+endif()
+boomrt_add_gtest(boomrt_momentum_test SOURCES momentum_test.cpp LIBS ${core_libs})
+boomrt_add_gtest(boomrt_properties_test SOURCES properties_test.cpp LIBS ${core_libs})
+boomrt_add_gtest(boomrt_no_allocation_test SOURCES no_allocation_test.cpp LIBS ${core_libs})
+
+find_program(BOOMRT_NM NAMES ${CMAKE_NM} nm)
+add_test(NAME core_archive_has_no_heap_exception_or_rtti_symbols
+         COMMAND ${CMAKE_COMMAND} -DNM=${BOOMRT_NM} -DARCHIVE=$<TARGET_FILE:boomrt_core>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.cmake)
+set_tests_properties(core_archive_has_no_heap_exception_or_rtti_symbols PROPERTIES LABELS unit)

@@ -1,0 +1,107 @@
+#pragma once
+// Booms for the core tests: the shipped configurations (loaded through the real
+// config loader) and random chains with products of inertia, oblique prismatic
+// axes and every D-H parameter non-zero.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/core/boom.hpp"
+
+namespace boomrt::test {
+
+inline std::string source_path(const std::string& rel) { return std::string(BOOMRT_SOURCE_DIR) + "/" + rel; }
+
+template <int N>
+ModelParams<double, N> shipped_params(const std::string& rel) {
+  config::MachineConfig<N> cfg;
+  config::ConfigError err;
+  const bool ok = config::load_machine<N>(source_path(rel), cfg, err);
+  EXPECT_TRUE(ok) << err.to_string();
+  return cfg.boom;
+}
+
+inline ModelParams<double, 5> default_params() { return shipped_params<5>("config/f450_boom.toml"); }
+inline ModelParams<double, 4> paper_params() { return shipped_params<4>("config/paper_4joint.toml"); }
+
+template <int N>
+Model<double, N> make(const ModelParams<double, N>& p) {
+  Model<double, N> m;
+  const ModelStatus st = build_model(p, m);
+  EXPECT_TRUE(st.ok()) << to_string(st.error) << " joint " << st.joint;
+  return m;
+}
+
+inline Mat3<double> random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  Eigen::Quaterniond qt(g(rng), g(rng), g(rng), g(rng));
+  qt.normalize();
+  return qt.toRotationMatrix();
+}
+
+// Symmetric positive-definite inertia with full products of inertia whose principal
+// moments satisfy the triangle inequality with margin.
+inline Mat3<double> random_inertia(std::mt19937_64& rng, double scale) {
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  const double l1 = u(rng) * scale, l2 = u(rng) * scale;
+  std::uniform_real_distribution<double> u3(std::abs(l1 - l2) * 1.05 + 1e-3 * scale, (l1 + l2) * 0.95);
+  const double l3 = u3(rng);
+  const Mat3<double> R = random_rotation(rng);
+  return R * Eigen::Vector3d(l1, l2, l3).asDiagonal() * R.transpose();
+}
+
+// A chain of N joints whose joint at index `prismatic` slides along an oblique axis.
+template <int N>
+ModelParams<double, N> random_params(std::mt19937_64& rng, int prismatic = 2) {
+  std::uniform_real_distribution<double> ang(-3.0, 3.0), len(-1.2, 1.2), mass(5.0, 300.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  ModelParams<double, N> p;
+  for (int i = 0; i < N; ++i) {
+    JointParams<double>& j = p.joints[static_cast<std::size_t>(i)];
+    j.type = i == prismatic ? JointType::kPrismatic : JointType::kRevolute;
+    j.dh = {ang(rng), len(rng), len(rng), ang(rng)};
+    j.axis = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+    j.q_min = -3.0;
+    j.q_max = 3.0;
+    j.body.mass_kg = mass(rng);
+    j.body.com_m = Eigen::Vector3d(len(rng), len(rng), len(rng));
+    j.body.inertia_com_kgm2 = random_inertia(rng, j.body.mass_kg * 0.2);
+  }
+  p.tool = {ang(rng), len(rng), len(rng), ang(rng)};
+  p.payload.mass_kg = 120.0;
+  p.payload.offset_m = Eigen::Vector3d(0.1, -0.2, 0.3);
+  p.mount.position_m = Eigen::Vector3d(-1.1, 0.3, 0.4);
+  p.mount.yaw_rad = 0.7;
+  return p;
+}
+
+// A state inside the joint limits (q), with velocities and accelerations of a size a
+// boom reaches.
+template <int N>
+void random_state(std::mt19937_64& rng, const Model<double, N>& m, VecN<double, N>& q,
+                  VecN<double, N>& qd, VecN<double, N>& qdd) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0), v(-1.0, 1.0), a(-2.0, 2.0);
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    q[i] = m.q_min[k] + u01(rng) * (m.q_max[k] - m.q_min[k]);
+    qd[i] = v(rng);
+    qdd[i] = a(rng);
+  }
+}
+
+inline double rel_err(double a, double b, double floor = 1.0) {
+  return std::abs(a - b) / std::max(floor, std::abs(b));
+}
+
+template <typename A, typename B>
+double rel_err_inf(const A& got, const B& ref) {
+  const double scale = std::max(1.0, ref.cwiseAbs().maxCoeff());
+  return (got - ref).cwiseAbs().maxCoeff() / scale;
+}
+
+}  // namespace boomrt::test
