@@ -159,7 +159,7 @@ extern "C" int image_main() {
   for (int i = 0; i < kJoints; ++i) {
     g_tau_out[i] = rd.tau[i];
     boomrt::m7::write(" ");
-    boomrt::m7::write_fixed(rd.tau[i], 3);
+    boomrt::m7::write_fixed(rd.tau[i], 9);
     tau_norm = std::fmax(tau_norm, std::fabs(rd.tau[i]));
     float_error = std::fmax(float_error, std::fabs(static_cast<double>(rf.tau[i]) - rd.tau[i]));
   }
