@@ -1,0 +1,7 @@
+# Unit tests of the CAN HAL: in-process bus, filters, clocks, and the SocketCAN
+# backend's paths that need no CAN in the kernel (name checks, missing interface).
+boomrt_add_gtest(boomrt_hal_tests
+  SOURCES test_clock.cpp test_can_filter.cpp test_frame_sink.cpp test_error_frame.cpp
+          test_in_process_bus.cpp test_socketcan_no_kernel.cpp
+  LIBS boomrt::hal
+  LABELS unit)
