@@ -18,8 +18,9 @@
 //     candidate that keeps every limit wins. If none does, the command is refused and
 //     the current move goes on (a bounded, counted refusal; once at rest a move to any
 //     in-range target is always possible).
-// step(dt) costs the same on every call (one polynomial per joint). Advancing it by
-// scale * dt instead of dt slows the motion by `scale` (envelope protection).
+// step(dt) costs the same on every call (one polynomial per joint); step(dt, scale)
+// slows the motion by `scale` (envelope protection). A replan starts from the path's
+// own state: a slowed path picks up its unslowed rates again.
 #include <cmath>
 #include <cstdint>
 
@@ -261,6 +262,8 @@ class ReferenceGenerator {
     }
     current_.qd.setZero();
     current_.qdd.setZero();
+    path_qd_.setZero();
+    path_qdd_.setZero();
     current_.arrived = true;
     target_ = current_.q;
     for (int i = 0; i < N; ++i) poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(current_.q[i], S(0), S(0), current_.q[i], S(1));
@@ -286,13 +289,23 @@ class ReferenceGenerator {
       return ReferenceStatus::kBadDuration;
     }
     // The rest-to-rest bound for each joint's distance is the first candidate.
-    S T0 = duration_s;
+    S T_limits = S(0);
     bool at_rest = true;
     for (int i = 0; i < N; ++i) {
       const S D = std::fabs(target[i] - current_.q[i]);
-      T0 = std::fmax(T0, S(15.0 / 8.0) * D / limits_.qd_max[i]);
-      T0 = std::fmax(T0, std::sqrt(S(5.773502691896258) * D / limits_.qdd_max[i]));
-      at_rest = at_rest && current_.qd[i] == S(0) && current_.qdd[i] == S(0);
+      T_limits = std::fmax(T_limits, S(15.0 / 8.0) * D / limits_.qd_max[i]);
+      T_limits = std::fmax(T_limits, std::sqrt(S(5.773502691896258) * D / limits_.qdd_max[i]));
+      at_rest = at_rest && path_qd_[i] == S(0) && path_qdd_[i] == S(0);
+    }
+    // A rest-to-rest move with T_limits keeps the limits by construction; a tiny slack
+    // covers rounding in the closed-form peaks.
+    S T0 = std::fmax(duration_s, T_limits * S(1.0000001));
+    if (!at_rest) {
+      // Time to stop at half the acceleration limit: the first candidate worth checking.
+      for (int i = 0; i < N; ++i) {
+        T0 = std::fmax(T0, S(2) * std::fabs(path_qd_[i]) / limits_.qdd_max[i]);
+      }
+      T0 = std::fmax(T0, S(1e-3));
     }
     if (!(T0 > S(0))) {
       // Already there and at rest: nothing to move.
@@ -304,9 +317,7 @@ class ReferenceGenerator {
       ++counters_.moves_planned;
       return ReferenceStatus::kOk;
     }
-    // A rest-to-rest move with T0 keeps the limits by construction; a tiny slack
-    // covers rounding in the closed-form peaks.
-    S T = at_rest ? T0 * S(1.0000001) : T0;
+    S T = T0;
     bool found = at_rest;
     Quintic<S> plan[N];
     S growth = S(1);
@@ -315,7 +326,7 @@ class ReferenceGenerator {
       growth *= S(kGrowth);
       bool ok = true;
       for (int i = 0; i < N && ok; ++i) {
-        plan[i] = Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], Tk);
+        plan[i] = Quintic<S>::to_rest(current_.q[i], path_qd_[i], path_qdd_[i], target[i], Tk);
         const QuinticExtremes<S> e = extremes(plan[i], Tk);
         const S tol = S(1e-6);
         ok = e.qd_abs_max <= limits_.qd_max[i] * (S(1) + tol) &&
@@ -334,7 +345,7 @@ class ReferenceGenerator {
     }
     for (int i = 0; i < N; ++i) {
       poly_[static_cast<unsigned>(i)] =
-          Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], T);
+          Quintic<S>::to_rest(current_.q[i], path_qd_[i], path_qdd_[i], target[i], T);
     }
     if (T > duration_s) ++counters_.duration_stretched;
     ++counters_.moves_planned;
@@ -346,20 +357,28 @@ class ReferenceGenerator {
   }
 
   // Advance by dt_s (>= 0) and return the reference there. Same cost every call.
-  const ReferenceSample<S, N>& step(S dt_s, ReferenceStatus* status = nullptr) {
+  // time_scale in [0, 1] slows the motion (envelope protection): the path advances by
+  // time_scale * dt_s and the returned qd, qdd are the rates along the slowed path
+  // (qd * s, qdd * s^2; the s-dot term is left out, s changes slowly).
+  const ReferenceSample<S, N>& step(S dt_s, S time_scale = S(1), ReferenceStatus* status = nullptr) {
     ReferenceStatus st = ReferenceStatus::kOk;
-    if (!is_finite(dt_s) || dt_s < S(0)) {
+    if (!is_finite(dt_s) || dt_s < S(0) || !is_finite(time_scale) || time_scale < S(0) ||
+        time_scale > S(1)) {
       ++counters_.bad_dt;
       st = ReferenceStatus::kBadDt;
       dt_s = S(0);
+      time_scale = S(0);
     }
-    t_s_ = std::fmin(t_s_ + dt_s, duration_s_);
+    t_s_ = std::fmin(t_s_ + time_scale * dt_s, duration_s_);
     const bool done = !(t_s_ < duration_s_);
+    const S s2 = time_scale * time_scale;
     for (int i = 0; i < N; ++i) {
       const Quintic<S>& p = poly_[static_cast<unsigned>(i)];
       current_.q[i] = done ? target_[i] : p.pos(t_s_);
-      current_.qd[i] = done ? S(0) : p.vel(t_s_);
-      current_.qdd[i] = done ? S(0) : p.acc(t_s_);
+      path_qd_[i] = done ? S(0) : p.vel(t_s_);
+      path_qdd_[i] = done ? S(0) : p.acc(t_s_);
+      current_.qd[i] = time_scale * path_qd_[i];
+      current_.qdd[i] = s2 * path_qdd_[i];
     }
     current_.arrived = done;
     if (status != nullptr) *status = st;
@@ -378,6 +397,8 @@ class ReferenceGenerator {
   ReferenceSample<S, N> current_{};
   VecN<S, N> target_ = VecN<S, N>::Zero();
   Quintic<S> poly_[N]{};
+  VecN<S, N> path_qd_ = VecN<S, N>::Zero();   // rates along the path, unscaled: a replan
+  VecN<S, N> path_qdd_ = VecN<S, N>::Zero();  // starts from these
   S t_s_ = S(0);
   S duration_s_ = S(0);
   ReferenceCounters counters_{};

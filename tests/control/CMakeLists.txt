@@ -1,0 +1,15 @@
+# Control building blocks: estimator, reference generator, control laws, saturation,
+# envelope protection, fault state machine; closed loops on the core forward dynamics.
+boomrt_add_gtest(boomrt_control_tests
+  SOURCES
+    test_joint_estimator.cpp
+    test_reference_generator.cpp
+    test_control_laws.cpp
+    test_envelope_protection.cpp
+    test_fault_monitor.cpp
+  LABELS unit)
+boomrt_add_gtest(boomrt_control_loop_tests
+  SOURCES
+    test_closed_loop.cpp
+    test_control_no_alloc.cpp
+  LABELS unit)

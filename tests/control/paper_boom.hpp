@@ -1,0 +1,67 @@
+#pragma once
+// The paper's 4-joint boom (turntable, lower boom, upper boom, bucket) with the
+// default machine's geometry and bodies (DESIGN.md section 3, config/f450_boom.toml
+// without the extension), and a fixed-step plant for closed-loop tests.
+#include <cmath>
+
+#include "boomrt/core/boom.hpp"
+
+namespace boomrt::test {
+
+inline ModelParams<double, 4> paper_boom_params() {
+  ModelParams<double, 4> p;
+  auto set = [&p](int i, double alpha, double a, double d, double q_min, double q_max,
+                  double mass, double com_x, const Vec3<double>& inertia) {
+    JointParams<double>& j = p.joints[static_cast<std::size_t>(i)];
+    j.type = JointType::kRevolute;
+    j.dh.alpha_rad = alpha;
+    j.dh.a_m = a;
+    j.dh.d_m = d;
+    j.q_min = q_min;
+    j.q_max = q_max;
+    j.body.mass_kg = mass;
+    j.body.com_m = Vec3<double>(com_x, 0.0, 0.0);
+    j.body.inertia_com_kgm2 = inertia.asDiagonal();
+  };
+  const double pi = 3.14159265358979323846;
+  set(0, 0.0, 0.0, 1.10, -15.0 * pi / 180.0, 370.0 * pi / 180.0, 350.0, 0.305,
+      Vec3<double>(15.75, 18.728, 18.728));
+  set(1, pi / 2.0, 0.61, 0.0, 0.0, pi / 2.0, 250.0, 1.267, Vec3<double>(2.8125, 135.18, 135.18));
+  set(2, 0.0, 2.534, 0.0, -13.5 * pi / 180.0, 80.0 * pi / 180.0, 180.0, 1.9315,
+      Vec3<double>(1.296, 224.4895, 224.4895));
+  set(3, 0.0, 3.863, 0.0, 0.0, 76.0 * pi / 180.0, 70.0, 0.45,
+      Vec3<double>(4.2875, 6.86875, 6.86875));
+  p.tool.a_m = 0.9;
+  p.payload.mass_kg = 159.0;
+  p.gravity_mps2 = 9.80665;
+  return p;
+}
+
+// The boom as a plant: RK4 over forward dynamics with the effort held for one step.
+struct BoomPlant {
+  Model<double, 4> model{};
+  Data<double, 4> data{};
+  VecN<double, 4> q = VecN<double, 4>::Zero();
+  VecN<double, 4> qd = VecN<double, 4>::Zero();
+
+  VecN<double, 4> accel(const VecN<double, 4>& qq, const VecN<double, 4>& vv,
+                        const VecN<double, 4>& tau) {
+    forward_dynamics(model, data, qq, vv, tau);
+    return data.qdd;
+  }
+
+  void step(const VecN<double, 4>& tau, double dt) {
+    const VecN<double, 4> k1v = qd;
+    const VecN<double, 4> k1a = accel(q, qd, tau);
+    const VecN<double, 4> k2v = qd + 0.5 * dt * k1a;
+    const VecN<double, 4> k2a = accel(q + 0.5 * dt * k1v, k2v, tau);
+    const VecN<double, 4> k3v = qd + 0.5 * dt * k2a;
+    const VecN<double, 4> k3a = accel(q + 0.5 * dt * k2v, k3v, tau);
+    const VecN<double, 4> k4v = qd + dt * k3a;
+    const VecN<double, 4> k4a = accel(q + dt * k3v, k4v, tau);
+    q += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    qd += dt / 6.0 * (k1a + 2.0 * k2a + 2.0 * k3a + k4a);
+  }
+};
+
+}  // namespace boomrt::test

@@ -1,0 +1,93 @@
+// Stability envelope protection: pass above warning, slow margin-reducing motion
+// between warning and limit, refuse it below the limit, always allow the way out.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boomrt/control/envelope_protection.hpp"
+
+namespace {
+
+using boomrt::VecN;
+using Vec4 = VecN<double, 4>;
+using namespace boomrt::control;
+
+EnvelopeProtection<double, 4> make() {
+  EnvelopeProtection<double, 4> p;
+  EnvelopeConfig<double> c;
+  c.warning_margin = 0.30;
+  c.limit_margin = 0.10;
+  EXPECT_EQ(p.configure(c), EnvelopeConfigError::kOk);
+  return p;
+}
+
+const Vec4 kCmd(0.2, -0.1, 0.3, 0.05);
+
+TEST(EnvelopeProtection, AboveWarningPasses) {
+  auto p = make();
+  const auto out = p.limit(kCmd, 0.5, 0.45);
+  EXPECT_EQ(out.reason, EnvelopeReason::kClear);
+  EXPECT_EQ(out.velocity_scale, 1.0);
+  EXPECT_EQ(out.qd_limited, kCmd);
+  EXPECT_EQ(out.qd_operator, kCmd);
+}
+
+TEST(EnvelopeProtection, BetweenWarningAndLimitSlowsSmoothly) {
+  auto p = make();
+  // Margin 0.20 predicted to fall to 0.19: x = 0.45, s = x^2 (3 - 2x) = 0.42525.
+  const auto mid = p.limit(kCmd, 0.20, 0.19);
+  EXPECT_EQ(mid.reason, EnvelopeReason::kSlowed);
+  const double x = (0.19 - 0.10) / 0.20;
+  EXPECT_NEAR(mid.velocity_scale, x * x * (3 - 2 * x), 1e-15);
+  EXPECT_NEAR(mid.velocity_scale, 0.42525, 1e-12);
+  EXPECT_NEAR((mid.qd_limited - mid.velocity_scale * kCmd).norm(), 0.0, 1e-15);
+  EXPECT_EQ(mid.qd_operator, kCmd);  // telemetry keeps what the operator asked for
+  // Monotonic in the margin, continuous at both ends.
+  double prev = 0.0;
+  for (int k = 0; k <= 400; ++k) {
+    const double m = 0.05 + 0.30 * k / 400.0;
+    EnvelopeReason r;
+    const double s = p.velocity_scale(m, m - 1e-6, r);
+    EXPECT_GE(s, prev - 1e-12);
+    EXPECT_LE(std::fabs(s - prev), 0.02) << "jump at margin " << m;
+    prev = s;
+  }
+  EnvelopeReason r;
+  EXPECT_NEAR(p.velocity_scale(0.30 - 1e-9, 0.30 - 2e-9, r), 1.0, 1e-6);
+  EXPECT_NEAR(p.velocity_scale(0.10 + 1e-9, 0.10 + 5e-10, r), 0.0, 1e-6);
+  // Predicted crossing of the warning from above already slows.
+  EXPECT_EQ(p.limit(kCmd, 0.35, 0.25).reason, EnvelopeReason::kSlowed);
+  EXPECT_EQ(p.counters().slowed_ticks, 2U);
+}
+
+TEST(EnvelopeProtection, BelowLimitRefusesReducingAllowsIncreasing) {
+  auto p = make();
+  const auto refused = p.limit(kCmd, 0.08, 0.07);
+  EXPECT_EQ(refused.reason, EnvelopeReason::kRefused);
+  EXPECT_EQ(refused.qd_limited, Vec4::Zero());
+  EXPECT_EQ(refused.qd_operator, kCmd);
+  const auto out = p.limit(-kCmd, 0.08, 0.09);
+  EXPECT_EQ(out.reason, EnvelopeReason::kIncreasingMargin);
+  EXPECT_EQ(out.qd_limited, -kCmd);
+  // Between warning and limit, margin-increasing motion is not slowed either.
+  EXPECT_EQ(p.limit(-kCmd, 0.2, 0.21).velocity_scale, 1.0);
+  // Holding still (prediction equal to the margin) is not "reducing".
+  EXPECT_EQ(p.limit(Vec4::Zero(), 0.05, 0.05).reason, EnvelopeReason::kIncreasingMargin);
+  EXPECT_EQ(p.counters().refused_ticks, 1U);
+}
+
+TEST(EnvelopeProtection, InvalidMarginRefusedAndCounted) {
+  auto p = make();
+  const auto out = p.limit(kCmd, std::nan(""), 0.5);
+  EXPECT_EQ(out.reason, EnvelopeReason::kMarginInvalid);
+  EXPECT_EQ(out.qd_limited, Vec4::Zero());
+  EXPECT_EQ(p.limit(kCmd, 0.5, INFINITY).reason, EnvelopeReason::kMarginInvalid);
+  EXPECT_EQ(p.counters().invalid_margin_ticks, 2U);
+  EnvelopeConfig<double> bad;
+  bad.warning_margin = 0.1;
+  bad.limit_margin = 0.2;
+  EXPECT_EQ(p.configure(bad), EnvelopeConfigError::kWarningNotAboveLimit);
+  EXPECT_EQ(p.config().warning_margin, 0.30);  // previous config kept
+}
+
+}  // namespace
