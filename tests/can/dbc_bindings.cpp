@@ -1,0 +1,129 @@
+#include "dbc_bindings.hpp"
+
+#include <cmath>
+
+namespace boomrt::test {
+
+namespace {
+
+using namespace boomrt::can;
+using Positions = JointPositionsMessage<double, 5>;
+using Commands = JointCommandsMessage<double, 5>;
+
+const char* const kJointNames[5] = {"Turntable", "LowerBoom", "UpperBoom", "Extension", "Bucket"};
+const char* const kWheelNames[4] = {"FL", "FR", "RL", "RR"};
+const char kAxes[3] = {'X', 'Y', 'Z'};
+
+
+template <class Get, class Set>
+SignalBinding bind(Get get, Set set) {
+  return SignalBinding{set, get};
+}
+
+template <class M, class Member>
+MessageBinding message(Member member, unsigned frame) {
+  MessageBinding b;
+  b.encode = [member, frame](const AllValues& v, std::uint8_t c, const CanAddressing& a, Frame& f) {
+    return can::encode<M>(v.*member, frame, c, a, f);
+  };
+  b.decode = [member](const Frame& f, const CanAddressing& a, AllValues& v, FrameInfo& info) {
+    return can::decode<M>(f, a, v.*member, info);
+  };
+  b.id29 = frame_id(M::kSpec, CanAddressing{}, frame);
+  b.data_id = data_id(M::kSpec, frame);
+  return b;
+}
+
+void add_heartbeat(MessageBinding& b, Heartbeat AllValues::*hb) {
+  b.signals["NodeState"] = bind([hb](const AllValues& v) { return double(static_cast<int>((v.*hb).state)); },
+                                [hb](AllValues& v, double x) { (v.*hb).state = static_cast<NodeState>(std::lround(x)); });
+  b.signals["UptimeMs"] = bind([hb](const AllValues& v) { return double((v.*hb).uptime_ms); },
+                               [hb](AllValues& v, double x) { (v.*hb).uptime_ms = static_cast<std::uint32_t>(std::llround(x)); });
+  b.signals["ProtocolVersion"] =
+      bind([hb](const AllValues& v) { return double((v.*hb).protocol_version); },
+           [hb](AllValues& v, double x) { (v.*hb).protocol_version = static_cast<std::uint8_t>(std::lround(x)); });
+}
+
+}  // namespace
+
+std::map<std::string, MessageBinding> make_dbc_bindings() {
+  std::map<std::string, MessageBinding> out;
+  for (unsigned k = 0; k < 3; ++k) {
+    MessageBinding p = message<Positions>(&AllValues::positions, k);
+    MessageBinding c = message<Commands>(&AllValues::commands, k);
+    c.signals["CommandMode"] =
+        bind([](const AllValues& v) { return double(static_cast<int>(v.commands.mode)); },
+             [](AllValues& v, double x) { v.commands.mode = static_cast<CommandMode>(std::lround(x)); });
+    for (unsigned slot = 0; slot < 2; ++slot) {
+      const unsigned j = 2 * k + slot;
+      if (j >= 5) break;
+      p.signals[std::string(kJointNames[j]) + "Position"] =
+          bind([j](const AllValues& v) { return v.positions.position_rad_or_m[j]; },
+               [j](AllValues& v, double x) { v.positions.position_rad_or_m[j] = x; });
+      c.signals[std::string(kJointNames[j]) + "Effort"] =
+          bind([j](const AllValues& v) { return v.commands.effort_Nm_or_N[j]; },
+               [j](AllValues& v, double x) { v.commands.effort_Nm_or_N[j] = x; });
+    }
+    out["JointPositions" + std::to_string(k)] = p;
+    out["JointCommands" + std::to_string(k)] = c;
+  }
+
+  MessageBinding w = message<WheelLoadsMessage<double>>(&AllValues::wheels, 0);
+  for (unsigned i = 0; i < 4; ++i) {
+    w.signals[std::string("Load") + kWheelNames[i]] =
+        bind([i](const AllValues& v) { return v.wheels.load_N[i]; },
+             [i](AllValues& v, double x) { v.wheels.load_N[i] = x; });
+    w.signals[std::string("Lifted") + kWheelNames[i]] =
+        bind([i](const AllValues& v) { return v.wheels.lifted[i] ? 1.0 : 0.0; },
+             [i](AllValues& v, double x) { v.wheels.lifted[i] = x > 0.5; });
+  }
+  out["WheelLoads"] = w;
+
+  MessageBinding force = message<CgWrenchMessage<double>>(&AllValues::wrench, 0);
+  MessageBinding moment = message<CgWrenchMessage<double>>(&AllValues::wrench, 1);
+  for (unsigned i = 0; i < 3; ++i) {
+    force.signals[std::string("Force") + kAxes[i]] =
+        bind([i](const AllValues& v) { return v.wrench.force_N[i]; },
+             [i](AllValues& v, double x) { v.wrench.force_N[i] = x; });
+    moment.signals[std::string("Moment") + kAxes[i]] =
+        bind([i](const AllValues& v) { return v.wrench.moment_Nm[i]; },
+             [i](AllValues& v, double x) { v.wrench.moment_Nm[i] = x; });
+  }
+  out["CgForce"] = force;
+  out["CgMoment"] = moment;
+
+  MessageBinding s = message<StabilityMessage<double>>(&AllValues::stability, 0);
+  s.signals["CriticalEdge"] =
+      bind([](const AllValues& v) { return double(static_cast<int>(v.stability.critical_edge)); },
+           [](AllValues& v, double x) { v.stability.critical_edge = static_cast<TipEdge>(std::lround(x)); });
+  s.signals["TipOver"] = bind([](const AllValues& v) { return v.stability.tip_over ? 1.0 : 0.0; },
+                              [](AllValues& v, double x) { v.stability.tip_over = x > 0.5; });
+  s.signals["MinLoadRatio"] = bind([](const AllValues& v) { return v.stability.min_load_ratio; },
+                                   [](AllValues& v, double x) { v.stability.min_load_ratio = x; });
+  s.signals["CopMargin"] = bind([](const AllValues& v) { return v.stability.cop_margin_m; },
+                                [](AllValues& v, double x) { v.stability.cop_margin_m = x; });
+  s.signals["ForceAngle"] = bind([](const AllValues& v) { return v.stability.force_angle_rad; },
+                                 [](AllValues& v, double x) { v.stability.force_angle_rad = x; });
+  out["Stability"] = s;
+
+  MessageBinding cs = message<ControllerStatusMessage>(&AllValues::status, 0);
+  cs.signals["ControllerMode"] =
+      bind([](const AllValues& v) { return double(static_cast<int>(v.status.mode)); },
+           [](AllValues& v, double x) { v.status.mode = static_cast<ControllerMode>(std::lround(x)); });
+  cs.signals["FaultCode"] = bind([](const AllValues& v) { return double(v.status.fault_code); },
+                                 [](AllValues& v, double x) { v.status.fault_code = static_cast<std::uint16_t>(std::lround(x)); });
+  cs.signals["OverrunCount"] =
+      bind([](const AllValues& v) { return double(v.status.overrun_count); },
+           [](AllValues& v, double x) { v.status.overrun_count = static_cast<std::uint32_t>(std::llround(x)); });
+  out["ControllerStatus"] = cs;
+
+  MessageBinding eh = message<EcuHeartbeatMessage>(&AllValues::ecu_heartbeat, 0);
+  add_heartbeat(eh, &AllValues::ecu_heartbeat);
+  out["EcuHeartbeat"] = eh;
+  MessageBinding bh = message<BoomHeartbeatMessage>(&AllValues::boom_heartbeat, 0);
+  add_heartbeat(bh, &AllValues::boom_heartbeat);
+  out["BoomHeartbeat"] = bh;
+  return out;
+}
+
+}  // namespace boomrt::test
