@@ -10,3 +10,7 @@ boomrt_add_gtest(test_can_dbc
   LIBS boomrt_dbc_test_support)
 boomrt_add_gtest(test_can_e2e
   SOURCES test_e2e.cpp)
+boomrt_add_gtest(test_can_codec
+  SOURCES test_codec.cpp)
+boomrt_add_gtest(test_can_dispatcher
+  SOURCES test_dispatcher.cpp)

@@ -1,0 +1,221 @@
+// The message codec on its own terms: round trips within the stated resolution
+// for N = 4 and 5 in double and float, the frame split, saturation and NaN
+// refusal with their counters, configurable source addresses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "boomrt/can/message_set.hpp"
+
+namespace {
+
+using namespace boomrt::can;
+
+template <typename S, int N>
+void round_trip_positions(double tolerance) {
+  using M = JointPositionsMessage<S, N>;
+  static_assert(M::kSpec.frames == (N + 1) / 2);
+  std::mt19937_64 rng(N * 100 + sizeof(S));
+  // Ranges of the default boom (DESIGN.md §3) with room: turntable -15..370 deg.
+  std::uniform_real_distribution<double> turntable(-0.3, 6.5);
+  std::uniform_real_distribution<double> other(-1.6, 1.6);
+  std::uniform_real_distribution<double> extension(0.0, 1.2);
+  for (int t = 0; t < 3000; ++t) {
+    JointPositions<S, N> in;
+    for (int j = 0; j < N; ++j) {
+      const double x = j == 0 ? turntable(rng) : (N == 5 && j == 3) ? extension(rng) : other(rng);
+      in.position_rad_or_m[static_cast<std::size_t>(j)] = static_cast<S>(x);
+    }
+    const auto counter = static_cast<std::uint8_t>(t % 15);
+    std::array<Frame, M::kSpec.frames> frames;
+    ASSERT_EQ(encode_all<M>(in, counter, CanAddressing{}, frames), EncodeStatus::kOk);
+    JointPositions<S, N> out;
+    for (unsigned k = 0; k < M::kSpec.frames; ++k) {
+      EXPECT_EQ(frames[k].id, make_id(2, static_cast<std::uint8_t>(0x10 + k), 0x81));
+      FrameInfo info;
+      ASSERT_EQ(decode<M>(frames[k], CanAddressing{}, out, info), DecodeStatus::kOk);
+      EXPECT_EQ(info.frame_index, k);
+      EXPECT_EQ(info.alive_counter, counter) << "one counter for the whole sample";
+    }
+    for (std::size_t j = 0; j < N; ++j) {
+      ASSERT_NEAR(static_cast<double>(out.position_rad_or_m[j]), static_cast<double>(in.position_rad_or_m[j]),
+                  tolerance);
+    }
+  }
+}
+
+TEST(CanCodec, JointPositionsRoundTripWithin1e6ForFourAndFiveJoints) {
+  // Half a step of 1e-6 rad; float adds its own rounding at 6.5 rad (ulp 4.8e-7).
+  round_trip_positions<double, 4>(0.5e-6 + 1e-12);
+  round_trip_positions<double, 5>(0.5e-6 + 1e-12);
+  round_trip_positions<float, 4>(0.5e-6 + 5e-7);
+  round_trip_positions<float, 5>(0.5e-6 + 5e-7);
+}
+
+TEST(CanCodec, OddJointCountLeavesTheLastFramesSecondSlotZero) {
+  using M = JointPositionsMessage<double, 5>;
+  JointPositions<double, 5> in;
+  in.position_rad_or_m = {-1, -1, -1, -1, -1};
+  std::array<Frame, 3> frames;
+  ASSERT_EQ(encode_all<M>(in, 0, CanAddressing{}, frames), EncodeStatus::kOk);
+  for (std::size_t i = 5; i < 8; ++i) EXPECT_EQ(frames[2].data[i], 0) << i;
+  EXPECT_EQ(frames[2].data[2], 0xC0);  // -1e6 = 0xF0BDC0, little-endian
+  EXPECT_EQ(frames[2].data[3], 0xBD);
+  EXPECT_EQ(frames[2].data[4], 0xF0);
+}
+
+TEST(CanCodec, JointCommandsCarryModeAndEffortsForBothJointCounts) {
+  using M5 = JointCommandsMessage<double, 5>;
+  using M4 = JointCommandsMessage<float, 4>;
+  JointCommands<double, 5> c5;
+  c5.effort_Nm_or_N = {499999.9, -499999.9, 12345.6, -0.1, 0.0};
+  c5.mode = CommandMode::kEffort;
+  std::array<Frame, 3> f5;
+  ASSERT_EQ(encode_all<M5>(c5, 14, CanAddressing{}, f5), EncodeStatus::kOk);
+  JointCommands<double, 5> back5;
+  for (const Frame& f : f5) {
+    FrameInfo info;
+    ASSERT_EQ(decode<M5>(f, CanAddressing{}, back5, info), DecodeStatus::kOk);
+    EXPECT_EQ(f.id, make_id(2, static_cast<std::uint8_t>(0x20 + info.frame_index), 0x80));
+  }
+  EXPECT_EQ(back5.mode, CommandMode::kEffort);
+  for (std::size_t j = 0; j < 5; ++j) EXPECT_NEAR(back5.effort_Nm_or_N[j], c5.effort_Nm_or_N[j], 0.05 + 1e-9);
+  JointCommands<float, 4> c4;
+  c4.effort_Nm_or_N = {1.5F, -2.5F, 3.5F, -4.5F};
+  c4.mode = CommandMode::kHold;
+  std::array<Frame, 2> f4;
+  ASSERT_EQ(encode_all<M4>(c4, 1, CanAddressing{}, f4), EncodeStatus::kOk);
+  JointCommands<float, 4> back4;
+  for (const Frame& f : f4) {
+    FrameInfo info;
+    ASSERT_EQ(decode<M4>(f, CanAddressing{}, back4, info), DecodeStatus::kOk);
+  }
+  EXPECT_EQ(back4.mode, CommandMode::kHold);
+  for (std::size_t j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(back4.effort_Nm_or_N[j], c4.effort_Nm_or_N[j]);
+}
+
+TEST(CanCodec, SaturationIsReportedAndCounted) {
+  using M = JointCommandsMessage<double, 5>;
+  CodecCounters counters;
+  JointCommands<double, 5> c;
+  c.effort_Nm_or_N = {2e6, 0, 0, 0, 0};
+  Frame f;
+  EXPECT_EQ(encode<M>(c, 0, 3, CanAddressing{}, f, counters), EncodeStatus::kSaturated);
+  JointCommands<double, 5> back;
+  FrameInfo info;
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kOk);
+  EXPECT_DOUBLE_EQ(back.effort_Nm_or_N[0], 800000.0);
+  c.effort_Nm_or_N[0] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(encode<M>(c, 0, 4, CanAddressing{}, f, counters), EncodeStatus::kSaturated);
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kOk);
+  EXPECT_DOUBLE_EQ(back.effort_Nm_or_N[0], -800000.0);
+  EXPECT_EQ(counters.encoded, 2U);
+  EXPECT_EQ(counters.encode_saturated, 2U);
+  EXPECT_EQ(counters.decoded, 2U);
+  // An enum value cast out of range is sent as the safe value and reported.
+  c.effort_Nm_or_N[0] = 0;
+  c.mode = static_cast<CommandMode>(9);
+  EXPECT_EQ(encode<M>(c, 1, 5, CanAddressing{}, f, counters), EncodeStatus::kSaturated);
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kOk);
+  EXPECT_EQ(back.mode, CommandMode::kDisabled);
+}
+
+TEST(CanCodec, NaNBadCounterAndBadFrameIndexAreRefusedWithoutWritingAFrame) {
+  using M = JointPositionsMessage<double, 5>;
+  CodecCounters counters;
+  JointPositions<double, 5> p;
+  p.position_rad_or_m[4] = std::nan("");
+  std::array<Frame, 3> frames{};
+  frames[0].id = 0x7;
+  EXPECT_EQ(encode_all<M>(p, 0, CanAddressing{}, frames), EncodeStatus::kRefusedNaN);
+  EXPECT_EQ(frames[0].id, 0x7U) << "all or nothing: frame 0 held no NaN but is not written";
+  Frame f;
+  f.id = 0x9;
+  EXPECT_EQ(encode<M>(p, 2, 0, CanAddressing{}, f, counters), EncodeStatus::kRefusedNaN);
+  p.position_rad_or_m[4] = 0.0;
+  EXPECT_EQ(encode<M>(p, 2, 15, CanAddressing{}, f, counters), EncodeStatus::kBadCounter);
+  EXPECT_EQ(encode<M>(p, 3, 0, CanAddressing{}, f, counters), EncodeStatus::kBadFrameIndex);
+  EXPECT_EQ(f.id, 0x9U);
+  EXPECT_EQ(counters.encode_refused_nan, 1U);
+  EXPECT_EQ(counters.encode_bad_counter, 1U);
+  EXPECT_EQ(counters.encode_bad_frame_index, 1U);
+  EXPECT_EQ(counters.encoded, 0U);
+  StabilityMeasures<float> s;
+  s.cop_margin_m = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(encode<StabilityMessage<float>>(s, 0, CanAddressing{}, f), EncodeStatus::kRefusedNaN);
+}
+
+TEST(CanCodec, DecodeRejectsWrongIdDlcAndCrcAndCountsThem) {
+  using M = WheelLoadsMessage<double>;
+  CodecCounters counters;
+  WheelLoads<double> w;
+  w.load_N = {15000, 15500, 22000, 22500};
+  w.lifted = {false, true, false, true};
+  Frame good;
+  ASSERT_EQ(encode<M>(w, 6, CanAddressing{}, good), EncodeStatus::kOk);
+  WheelLoads<double> back;
+  FrameInfo info;
+  ASSERT_EQ(decode<M>(good, CanAddressing{}, back, info, counters), DecodeStatus::kOk);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_NEAR(back.load_N[i], w.load_N[i], 25.0);
+    EXPECT_EQ(back.lifted[i], w.lifted[i]);
+  }
+  Frame f = good;
+  f.dlc = 6;
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kBadDlc);
+  f = good;
+  f.data[5] ^= 0x40;
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kBadCrc);
+  f = good;
+  f.flags = 0;
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kWrongId);
+  f = good;
+  f.id = make_id(3, 0x30, 0x80);  // right PGN and source, wrong priority
+  EXPECT_EQ(decode<M>(f, CanAddressing{}, back, info, counters), DecodeStatus::kWrongId);
+  EXPECT_EQ(counters.decoded, 1U);
+  EXPECT_EQ(counters.decode_bad_dlc, 1U);
+  EXPECT_EQ(counters.decode_bad_crc, 1U);
+  EXPECT_EQ(counters.decode_wrong_id, 2U);
+}
+
+TEST(CanCodec, SourceAddressesComeFromCanAddressing) {
+  CanAddressing a;
+  a.ecu_source_address = 0x27;
+  a.boom_sensor_source_address = 0xE5;
+  ControllerStatus st{ControllerMode::kActive, 0x1234, 4000000000U};
+  Frame f;
+  ASSERT_EQ(encode<ControllerStatusMessage>(st, 2, a, f), EncodeStatus::kOk);
+  EXPECT_EQ(f.id, 0x18FF0327U);
+  ControllerStatus back;
+  FrameInfo info;
+  EXPECT_EQ(decode<ControllerStatusMessage>(f, CanAddressing{}, back, info), DecodeStatus::kWrongId);
+  ASSERT_EQ(decode<ControllerStatusMessage>(f, a, back, info), DecodeStatus::kOk);
+  EXPECT_EQ(back.mode, ControllerMode::kActive);
+  EXPECT_EQ(back.fault_code, 0x1234);
+  EXPECT_EQ(back.overrun_count, 4000000000U);
+  Heartbeat hb{NodeState::kOperational, 123456789U, kProtocolVersion};
+  ASSERT_EQ(encode<BoomHeartbeatMessage>(hb, 0, a, f), EncodeStatus::kOk);
+  EXPECT_EQ(f.id, 0x18FF02E5U);
+}
+
+TEST(CanCodec, CgWrenchOfAHeavyBoomAtReachFitsWithoutSaturating) {
+  // 1000 kg at 10 m reach, plus 2 g of vertical dynamics.
+  CgWrench<double> w;
+  w.force_N = {3000.0, -1500.0, -3.0 * 9806.65};
+  w.moment_Nm = {-20000.0, 3.0 * 98066.5, 5000.0};
+  std::array<Frame, 2> frames;
+  ASSERT_EQ(encode_all<CgWrenchMessage<double>>(w, 9, CanAddressing{}, frames), EncodeStatus::kOk);
+  CgWrench<double> back;
+  for (const Frame& f : frames) {
+    FrameInfo info;
+    ASSERT_EQ(decode<CgWrenchMessage<double>>(f, CanAddressing{}, back, info), DecodeStatus::kOk);
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(back.force_N[i], w.force_N[i], 1.0);
+    EXPECT_NEAR(back.moment_Nm[i], w.moment_Nm[i], 5.0);
+  }
+}
+
+}  // namespace
