@@ -26,6 +26,7 @@ struct LoopOptions {
   double settle_band_rad = 0.0;    // settling: all |e| <= band from then on
   double effort_max = 1e9;         // [N m]
   double ct_wn_radps = 4.0;
+  control::PdGains<double, 4> pd = control::paper_pd_gains<double>();
 };
 
 struct LoopResult {
@@ -44,7 +45,7 @@ inline LoopResult run_loop(const VecN<double, 4>& q_start, const VecN<double, 4>
   build_model(paper_boom_params(), plant.model);
   plant.q = q_start;
   Data<double, 4> ctrl_data;
-  const control::PdGains<double, 4> pd = control::paper_pd_gains<double>();
+  const control::PdGains<double, 4>& pd = opt.pd;
   const auto ct = control::ComputedTorqueGains<double, 4>::critically_damped(opt.ct_wn_radps);
   control::JointEstimator<double, 4> est;
   control::EstimatorConfig<double, 4> ecfg;

@@ -21,7 +21,9 @@ TEST(ControlNoAlloc, HundredThousandTicks) {
   plant.q = boomrt::test::sim1_start();
   boomrt::Data<double, 4> data;
   JointEstimator<double, 4> est;
-  ASSERT_EQ(est.configure(EstimatorConfig<double, 4>{}), EstimatorConfigError::kOk);
+  EstimatorConfig<double, 4> ecfg;
+  ecfg.bandwidth_hz.setConstant(40.0);
+  ASSERT_EQ(est.configure(ecfg), EstimatorConfigError::kOk);
   ReferenceGenerator<double, 4> ref;
   ReferenceLimits<double, 4> lim;
   lim.q_min.setConstant(-7.0);
@@ -32,7 +34,12 @@ TEST(ControlNoAlloc, HundredThousandTicks) {
   ASSERT_EQ(env.configure(EnvelopeConfig<double>{}), EnvelopeConfigError::kOk);
   FaultMonitor fault;
   ASSERT_EQ(fault.configure(FaultConfig{}), FaultConfigError::kOk);
-  const PdGains<double, 4> pd = paper_pd_gains<double>();
+  // The estimator-compatible gains of test_closed_loop.cpp.
+  PdGains<double, 4> pd = paper_pd_gains<double>();
+  pd.kp[2] *= 0.5;
+  pd.kd[2] *= 0.5;
+  pd.kp[3] *= 0.2;
+  pd.kd[3] *= 0.2;
   const auto ct = ComputedTorqueGains<double, 4>::critically_damped(4.0);
   EffortCounters ec;
   const Vec4 effort_max = Vec4::Constant(2e5);
@@ -70,7 +77,9 @@ TEST(ControlNoAlloc, HundredThousandTicks) {
   }
   EXPECT_EQ(allocations, 0U);
   EXPECT_TRUE(std::isfinite(checksum));
-  EXPECT_EQ(fault.state(), SystemState::kRun);
+  EXPECT_EQ(fault.state(), SystemState::kRun) << to_string(fault.cause());
+  EXPECT_EQ(est.counters().rejected_jump, 0U);
+  EXPECT_EQ(ec.non_finite_ticks, 0U);
   EXPECT_GT(env.counters().slowed_ticks, 0U);
   EXPECT_GT(ref.counters().moves_planned, 10U);
 }
