@@ -37,6 +37,30 @@ inline ModelParams<double, 4> paper_boom_params() {
   return p;
 }
 
+// The default 5-joint boom (config/f450_boom.toml): the paper's four joints plus the
+// prismatic extension along the upper boom.
+inline ModelParams<double, 5> default_boom_params() {
+  const ModelParams<double, 4> p4 = paper_boom_params();
+  ModelParams<double, 5> p;
+  p.joints[0] = p4.joints[0];
+  p.joints[1] = p4.joints[1];
+  p.joints[2] = p4.joints[2];
+  JointParams<double>& ext = p.joints[3];
+  ext.type = JointType::kPrismatic;
+  ext.axis = Vec3<double>(1.0, 0.0, 0.0);
+  ext.q_min = 0.0;
+  ext.q_max = 1.2;
+  ext.body.mass_kg = 70.0;
+  ext.body.com_m = Vec3<double>(3.063, 0.0, 0.0);
+  ext.body.inertia_com_kgm2 = Vec3<double>(0.2835, 15.075, 15.075).asDiagonal();
+  p.joints[4] = p4.joints[3];
+  p.tool = p4.tool;
+  p.payload = p4.payload;
+  p.mount.position_m = Vec3<double>(-1.2, 0.0, 0.0);
+  p.gravity_mps2 = p4.gravity_mps2;
+  return p;
+}
+
 // The boom as a plant: RK4 over forward dynamics with the effort held for one step.
 struct BoomPlant {
   Model<double, 4> model{};
