@@ -1,0 +1,5 @@
+# Truck: 7-DOF ride model, quasi-static wheel loads, stability measures.
+boomrt_add_gtest(boomrt_truck_tests
+  SOURCES test_truck_params.cpp test_quasi_static.cpp test_truck_dynamics.cpp
+          test_stability.cpp test_truck_boom.cpp
+  LABELS unit)

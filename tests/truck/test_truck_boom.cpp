@@ -1,0 +1,243 @@
+// The truck under the real boom: CG wrench from RNE (core/), wheel loads and
+// stability from the truck model, and the ANSI A92.2-style stability check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "boomrt/core/boom.hpp"
+#include "boomrt/truck/truck.hpp"
+#include "default_boom.hpp"
+#include "truck_test_util.hpp"
+
+namespace bt = boomrt::truck;
+using boomrt::Vec3;
+using boomrt::Wrench;
+using Q5 = boomrt::VecN<double, 5>;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kG = 9.80665;
+constexpr double kRatedKg = 159.0;
+
+struct Boom {
+  boomrt::Model<double, 5> model;
+  boomrt::Data<double, 5> data;
+  explicit Boom(double payload_kg) {
+    EXPECT_TRUE(boomrt::build_model(boomrt::test::default_boom_params(payload_kg), model).ok());
+  }
+  // The held boom's wrench on the truck, gravity g given in truck axes.
+  Wrench<double> cg_wrench(const Q5& q, const Vec3<double>& g_truck) {
+    boomrt::BaseMotion<double> base;
+    base.gravity_mps2 = model.R_mount.transpose() * g_truck;
+    const Q5 zero = Q5::Zero();
+    boomrt::rnea(model, data, q, zero, zero, base);
+    return boomrt::cg_wrench(model, boomrt::mount_wrench(data));
+  }
+};
+
+Q5 pose(double turntable_deg, double lower_deg, double upper_deg, double extension_m,
+        double bucket_deg) {
+  Q5 q;
+  q << turntable_deg * kDeg, lower_deg * kDeg, upper_deg * kDeg, extension_m, bucket_deg * kDeg;
+  return q;
+}
+
+const Vec3<double> kLevel(0.0, 0.0, -kG);
+
+}  // namespace
+
+// Static boom on level ground: the ground loads' centre of pressure is the ground
+// projection of the combined truck + boom centre of mass, computed here from
+// forward kinematics (not from RNE).
+TEST(TruckWithBoom, CentreOfPressureIsCombinedCentreOfMass) {
+  const auto truck = boomrt::test::default_truck_model();
+  Boom boom(kRatedKg);
+  for (const Q5& q : {pose(0, 15, 20, 0.6, 10), pose(130, 40, -10, 1.2, 70), pose(270, 0, 0, 1.2, 0)}) {
+    const auto w = boom.cg_wrench(q, kLevel);
+    const auto a = bt::assess_truck(truck, w, 0.0, 0.0, bt::StabilityThresholds<double>{});
+    ASSERT_EQ(a.status, bt::QuasiStaticStatus::kOk);
+    boomrt::forward_kinematics(boom.model, boom.data, q);
+    const Vec3<double> boom_cg = boom.model.R_mount * boomrt::boom_com(boom.model, boom.data) +
+                                 boom.model.mount_position_m;
+    const double mb = boom.model.total_mass_kg;
+    double mx = mb * boom_cg.x(), my = mb * boom_cg.y(), mass = mb + truck.vehicle_mass_kg;
+    for (std::size_t i = 0; i < bt::kCorners; ++i) {
+      mx += truck.unsprung_mass_kg[i] * truck.x_m[i];
+      my += truck.unsprung_mass_kg[i] * truck.y_m[i];
+    }
+    EXPECT_NEAR(a.stability.cop_x_m, mx / mass, 1e-9);
+    EXPECT_NEAR(a.stability.cop_y_m, my / mass, 1e-9);
+    EXPECT_NEAR(a.loads.total_N, mass * kG, 1e-9 * mass * kG);
+  }
+}
+
+// Swinging the turntable from forward (0) to the left side (+90 deg) moves load
+// from the right wheels to the left ones, steadily.
+TEST(TruckWithBoom, SwingToTheLeftLoadsTheLeftWheels) {
+  const auto truck = boomrt::test::default_truck_model();
+  Boom boom(kRatedKg);
+  const bt::StabilityThresholds<double> thr;
+  double last_shift = -1.0;
+  bt::WheelLoads<double> forward;
+  for (int deg = 0; deg <= 90; deg += 5) {
+    const auto a = bt::assess_truck(truck, boom.cg_wrench(pose(deg, 15, 20, 0.6, 0), kLevel), 0.0, 0.0, thr);
+    ASSERT_EQ(a.status, bt::QuasiStaticStatus::kOk);
+    const auto& n = a.loads.load_N;
+    if (deg == 0) {
+      forward = a.loads;
+      EXPECT_NEAR(n[0], n[1], 1e-9 * n[0]);  // boom in the x-z plane: symmetric
+      EXPECT_NEAR(n[2], n[3], 1e-9 * n[2]);
+    }
+    const double shift = (n[0] + n[2]) - (n[1] + n[3]);
+    EXPECT_GT(shift, last_shift);
+    last_shift = shift;
+    if (deg == 90) {
+      std::printf("turntable 0 -> 90 deg: fl %.0f -> %.0f, fr %.0f -> %.0f, rl %.0f -> %.0f, rr %.0f -> %.0f N\n",
+                  forward.load_N[0], n[0], forward.load_N[1], n[1], forward.load_N[2], n[2],
+                  forward.load_N[3], n[3]);
+      EXPECT_GT(n[0], forward.load_N[0]);
+      EXPECT_GT(n[2], forward.load_N[2]);
+      EXPECT_LT(n[1], forward.load_N[1]);
+      EXPECT_LT(n[3], forward.load_N[3]);
+      EXPECT_LT(a.stability.cop_y_m, 0.95);
+      EXPECT_GT(a.stability.cop_y_m, 0.0);
+    }
+  }
+}
+
+// Boom at full reach over the left side: raise the payload until a wheel lifts,
+// then until the truck tips. A right wheel lifts first; the tip-over payload is
+// larger; on either side of each the solver says so.
+TEST(TruckWithBoom, PayloadSweepFindsLiftOffAndTipOver) {
+  const auto truck = boomrt::test::default_truck_model();
+  const Q5 q = pose(90, 0, 0, 1.2, 0);
+  const bt::StabilityThresholds<double> thr;
+  auto at = [&](double payload) {
+    Boom boom(payload);
+    return bt::assess_truck(truck, boom.cg_wrench(q, kLevel), 0.0, 0.0, thr);
+  };
+  auto bisect = [&](auto&& crossed) {
+    double lo = 0.0, hi = 5000.0;
+    EXPECT_FALSE(crossed(at(lo)));
+    EXPECT_TRUE(crossed(at(hi)));
+    while (hi - lo > 0.01) {
+      const double mid = 0.5 * (lo + hi);
+      (crossed(at(mid)) ? hi : lo) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double lift_kg = bisect([](const bt::TruckAssessment<double>& a) {
+    return a.status != bt::QuasiStaticStatus::kOk || a.contacts < bt::kCorners;
+  });
+  const double tip_kg = bisect([](const bt::TruckAssessment<double>& a) {
+    return a.status == bt::QuasiStaticStatus::kTipOver;
+  });
+  const auto just_lifted = at(lift_kg + 0.1);
+  std::printf("full reach over the left side: a wheel lifts at %.2f kg payload (%s), tip-over at %.2f kg\n",
+              lift_kg, just_lifted.loads.lifted[3] ? "rr" : (just_lifted.loads.lifted[1] ? "fr" : "?"),
+              tip_kg);
+  EXPECT_EQ(at(lift_kg - 0.1).contacts, 4);
+  EXPECT_EQ(just_lifted.contacts, 3);
+  EXPECT_TRUE(just_lifted.loads.lifted[1] || just_lifted.loads.lifted[3]);
+  EXPECT_GT(tip_kg, lift_kg);
+  const auto before_tip = at(tip_kg - 0.1);
+  EXPECT_EQ(before_tip.status, bt::QuasiStaticStatus::kOk);
+  EXPECT_LT(before_tip.stability.cop_margin_m, 1e-3);
+  EXPECT_EQ(before_tip.stability.critical_edge, bt::Edge::kLeft);
+  EXPECT_TRUE(at(tip_kg + 0.1).stability.tip_over);
+}
+
+namespace {
+
+struct CaseSet {
+  std::vector<Wrench<double>> wrenches;
+  std::vector<Vec3<double>> gravities;
+  std::vector<Q5> poses;
+  std::vector<double> downhill_deg;
+};
+
+// Every combination of joint positions on a grid spanning the joint ranges, for
+// each gravity direction.
+CaseSet grid(double payload_kg, double turntable_step_deg, const std::vector<double>& downhill_deg,
+             double slope_rad) {
+  Boom boom(payload_kg);
+  CaseSet set;
+  const double lowers[] = {0, 15, 30, 45, 60, 75, 90};
+  const double uppers[] = {-13.5, 0, 20, 40, 60, 80};
+  const double extensions[] = {0.0, 1.2};
+  const double buckets[] = {0.0, 76.0};
+  for (double dir : downhill_deg) {
+    const Vec3<double> g = bt::gravity_on_slope(kG, slope_rad, dir * kDeg);
+    for (double t = 0; t < 360.0; t += turntable_step_deg) {
+      for (double lo : lowers) {
+        for (double up : uppers) {
+          for (double ex : extensions) {
+            for (double bu : buckets) {
+              const Q5 q = pose(t, lo, up, ex, bu);
+              set.wrenches.push_back(boom.cg_wrench(q, g));
+              set.gravities.push_back(g);
+              set.poses.push_back(q);
+              set.downhill_deg.push_back(dir);
+            }
+          }
+        }
+      }
+    }
+  }
+  return set;
+}
+
+void print_check(const char* name, const bt::StabilityCheck<double>& c, const CaseSet& set) {
+  const Q5& q = set.poses[c.worst_case];
+  std::printf("%s: %s over %zu cases (%zu tip over, %zu lift a wheel); worst force angle %.1f N rad "
+              "(%.4f rad, edge %s) at turntable %.0f deg, lower %.0f, upper %.1f, extension %.1f m, "
+              "bucket %.0f, downhill %.0f deg; worst CoP margin %.4f m; worst load ratio %.4f\n",
+              name, c.pass ? "PASS" : "FAIL", c.cases, c.tip_over_cases, c.lifted_wheel_cases,
+              c.worst_force_angle_Nrad, c.worst_force_angle_rad, bt::edge_name(c.critical_edge),
+              q(0) / kDeg, q(1) / kDeg, q(2) / kDeg, q(3), q(4) / kDeg, set.downhill_deg[c.worst_case],
+              c.worst_cop_margin_m, c.worst_min_load_ratio);
+}
+
+}  // namespace
+
+// ANSI A92.2-style stability test of the default truck: 1.5x rated platform load
+// at every boom pose on level ground, and 1.33x on a 5-degree slope in every
+// direction. Stable = an equilibrium on all four wheels with every measure > 0.
+TEST(TruckWithBoom, AnsiA92StabilityCheck) {
+  const auto truck = boomrt::test::default_truck_model();
+  const bt::StabilityThresholds<double> thr;
+
+  const CaseSet level = grid(1.5 * kRatedKg, 5.0, {0.0}, 0.0);
+  const auto c_level = bt::check_stability_cases(truck, level.wrenches.data(), level.gravities.data(),
+                                                 level.wrenches.size(), thr);
+  print_check("A92.2 level, 1.5 x 159 kg", c_level, level);
+
+  std::vector<double> dirs;
+  for (double d = 0; d < 360.0; d += 15.0) dirs.push_back(d);
+  const CaseSet slope = grid(1.33 * kRatedKg, 15.0, dirs, 5.0 * kDeg);
+  const auto c_slope = bt::check_stability_cases(truck, slope.wrenches.data(), slope.gravities.data(),
+                                                 slope.wrenches.size(), thr);
+  print_check("A92.2 5 deg slope, 1.33 x 159 kg", c_slope, slope);
+
+  // The worst pose reaches farthest sideways (lower and upper boom level, extended).
+  const Q5& worst = level.poses[c_level.worst_case];
+  EXPECT_NEAR(worst(1), 0.0, 1e-12);
+  EXPECT_NEAR(worst(3), 1.2, 1e-12);
+  EXPECT_TRUE(c_level.critical_edge == bt::Edge::kLeft || c_level.critical_edge == bt::Edge::kRight);
+  // A slope in the worst direction with nearly the same load is worse than level.
+  EXPECT_LT(c_slope.worst_force_angle_rad, c_level.worst_force_angle_rad);
+  EXPECT_EQ(c_level.rejected_cases, 0u);
+  // More payload is less stable: the rated load alone is better than 1.5x.
+  const CaseSet rated = grid(kRatedKg, 5.0, {0.0}, 0.0);
+  const auto c_rated = bt::check_stability_cases(truck, rated.wrenches.data(), rated.gravities.data(),
+                                                 rated.wrenches.size(), thr);
+  EXPECT_GT(c_rated.worst_force_angle_Nrad, c_level.worst_force_angle_Nrad);
+  // The verdicts (docs/truck.md states them): recorded so a model change that
+  // flips them fails here and gets the document updated.
+  EXPECT_EQ(c_level.tip_over_cases, 0u);
+  EXPECT_EQ(c_slope.tip_over_cases, 0u);
+}
