@@ -12,10 +12,10 @@ namespace boomrt {
 // Needs rnea() first (it reads the wrench on link 1 from data).
 template <typename S, int N>
 Wrench<S> mount_wrench(const Data<S, N>& data) {
-  const Vec3<S> f1 = data.R[0] * data.force[0];
+  const Vec3<S>& f1 = data.base_force_N;
   Wrench<S> w;
   w.force_N = -f1;
-  w.moment_Nm = -(data.R[0] * data.moment[0]) - data.p[0].cross(f1);
+  w.moment_Nm = -data.base_moment_Nm - data.p[0].cross(f1);
   return w;
 }
 

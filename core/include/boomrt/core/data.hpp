@@ -16,6 +16,10 @@ struct Data {
   // (rotation {i}R{i+1} and the origin of frame i+1 in frame i).
   std::array<Mat3<S>, N> R{};
   std::array<Vec3<S>, N> p{};
+  // cos and sin of the rotation about z_i (theta + q for revolute joints, theta for
+  // prismatic ones): RNE rotates with these and the model's alpha instead of R.
+  std::array<S, N> cos_phi{};
+  std::array<S, N> sin_phi{};
 
   // Forward kinematics in frame 0: frame i+1, its body's centre of mass, the tool.
   std::array<Mat3<S>, N> R0{};
@@ -31,6 +35,8 @@ struct Data {
   std::array<Vec3<S>, N> force{};       // f_i: exerted on link i by link i-1 [N]
   std::array<Vec3<S>, N> moment{};      // n_i: same, about frame i's origin [N m]
   VecN<S, N> tau = VecN<S, N>::Zero();  // joint forces [N m] or [N]
+  Vec3<S> base_force_N = Vec3<S>::Zero();    // f_1 in frame 0 axes
+  Vec3<S> base_moment_Nm = Vec3<S>::Zero();  // n_1 in frame 0 axes, about frame 1's origin
 
   // Composite-rigid-body algorithm.
   std::array<S, N> composite_mass{};

@@ -8,25 +8,36 @@
 
 namespace boomrt {
 
-// Fills data.R and data.p (each frame relative to its parent) for joint positions q.
+// Fills data.cos_phi, data.sin_phi and data.p (the rotation angle about z_i and the
+// origin of frame i in frame i-1) for joint positions q: all that RNE needs.
 template <typename S, int N>
-void update_joint_transforms(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q) {
+void update_joint_angles(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q) {
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     const S qi = q[static_cast<Eigen::Index>(i)];
     if (model.type[i] == JointType::kRevolute) {
-      S s, c;
-      sin_cos(model.theta_rad[i] + qi, s, c);
-      const S ca = model.cos_alpha[i];
-      const S sa = model.sin_alpha[i];
-      Mat3<S>& R = data.R[i];
-      R(0, 0) = c;       R(0, 1) = -s;      R(0, 2) = S(0);
-      R(1, 0) = ca * s;  R(1, 1) = ca * c;  R(1, 2) = -sa;
-      R(2, 0) = sa * s;  R(2, 1) = sa * c;  R(2, 2) = ca;
+      sin_cos(model.theta_rad[i] + qi, data.sin_phi[i], data.cos_phi[i]);
       data.p[i] = model.p_fixed[i];
     } else {
-      data.R[i] = model.R_fixed[i];
+      data.cos_phi[i] = model.cos_theta[i];
+      data.sin_phi[i] = model.sin_theta[i];
       data.p[i] = model.p_fixed[i] + qi * model.axis_parent[i];
     }
+  }
+}
+
+// Also fills data.R (each frame's rotation relative to its parent).
+template <typename S, int N>
+void update_joint_transforms(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q) {
+  update_joint_angles(model, data, q);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+    const S c = data.cos_phi[i];
+    const S s = data.sin_phi[i];
+    const S ca = model.cos_alpha[i];
+    const S sa = model.sin_alpha[i];
+    Mat3<S>& R = data.R[i];
+    R(0, 0) = c;       R(0, 1) = -s;      R(0, 2) = S(0);
+    R(1, 0) = ca * s;  R(1, 1) = ca * c;  R(1, 2) = -sa;
+    R(2, 0) = sa * s;  R(2, 1) = sa * c;  R(2, 2) = ca;
   }
 }
 

@@ -36,6 +36,10 @@ struct ModelParams {
   S gravity_mps2 = S(9.80665);
 };
 
+// alpha_{i-1} of a joint, classified once so the joint rotations skip the
+// multiplications that a zero or right-angle twist makes trivial.
+enum class AlphaKind : unsigned char { kZero, kPlusHalfPi, kMinusHalfPi, kGeneral };
+
 template <typename S, int N>
 struct Model {
   static_assert(N >= 1, "a boom has at least one joint");
@@ -48,6 +52,9 @@ struct Model {
   std::array<S, N> cos_alpha{};
   std::array<S, N> sin_alpha{};
   std::array<S, N> theta_rad{};
+  std::array<AlphaKind, N> alpha_kind{};
+  std::array<S, N> cos_theta{};  // prismatic joints: their fixed rotation about z
+  std::array<S, N> sin_theta{};
   std::array<Vec3<S>, N> p_fixed{};       // [a, -sin(alpha) d, cos(alpha) d]
   std::array<Mat3<S>, N> R_fixed{};       // RotX(alpha) RotZ(theta): prismatic joints
   std::array<Vec3<S>, N> axis{};          // joint axis in frame i (z for revolute)
@@ -248,15 +255,30 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
   Model<S, N> m;
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     const JointParams<S>& j = params.joints[i];
-    const S ca = std::cos(j.dh.alpha_rad);
-    const S sa = std::sin(j.dh.alpha_rad);
+    S ca = std::cos(j.dh.alpha_rad);
+    S sa = std::sin(j.dh.alpha_rad);
+    // Snap twists within rounding of 0 or +-pi/2 to exact values (an error of
+    // ~1e-16 rad), so the rotations can use the cheap forms.
+    const S snap = S(64) * Eigen::NumTraits<S>::epsilon();
+    if (std::abs(sa) < snap && ca > S(0)) {
+      m.alpha_kind[i] = AlphaKind::kZero;
+      ca = S(1);
+      sa = S(0);
+    } else if (std::abs(ca) < snap) {
+      m.alpha_kind[i] = sa > S(0) ? AlphaKind::kPlusHalfPi : AlphaKind::kMinusHalfPi;
+      sa = sa > S(0) ? S(1) : S(-1);
+      ca = S(0);
+    } else {
+      m.alpha_kind[i] = AlphaKind::kGeneral;
+    }
+    m.cos_theta[i] = std::cos(j.dh.theta_rad);
+    m.sin_theta[i] = std::sin(j.dh.theta_rad);
     m.type[i] = j.type;
     m.cos_alpha[i] = ca;
     m.sin_alpha[i] = sa;
     m.theta_rad[i] = j.dh.theta_rad;
     m.p_fixed[i] = Vec3<S>(j.dh.a_m, -sa * j.dh.d_m, ca * j.dh.d_m);
-    m.R_fixed[i] = detail::rot_x(ca, sa) *
-                   detail::rot_z(std::cos(j.dh.theta_rad), std::sin(j.dh.theta_rad));
+    m.R_fixed[i] = detail::rot_x(ca, sa) * detail::rot_z(m.cos_theta[i], m.sin_theta[i]);
     m.axis[i] = j.type == JointType::kPrismatic ? Vec3<S>(j.axis.normalized())
                                                  : Vec3<S>(S(0), S(0), S(1));
     m.axis_parent[i] = m.R_fixed[i] * m.axis[i];

@@ -7,6 +7,7 @@
 
 #include "boomrt/core/base_motion.hpp"
 #include "boomrt/core/data.hpp"
+#include "boomrt/core/joint_rotation.hpp"
 #include "boomrt/core/kinematics.hpp"
 #include "boomrt/core/model.hpp"
 
@@ -23,15 +24,17 @@ void rnea_passes(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q
   Vec3<S> vd = base.accel_mps2 - base.gravity_mps2;
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
-    const Mat3<S>& R = data.R[i];
+    const AlphaKind kind = model.alpha_kind[i];
+    const S ca = model.cos_alpha[i], sa = model.sin_alpha[i];
+    const S c = data.cos_phi[i], s = data.sin_phi[i];
     const Vec3<S>& p = data.p[i];
     // Acceleration of frame i's origin, still in the parent's axes.
     const Vec3<S> vd_parent = wd.cross(p) + w.cross(w.cross(p)) + vd;
-    const Vec3<S> w_in = R.transpose() * w;
-    const Vec3<S> wd_in = R.transpose() * wd;
-    vd = R.transpose() * vd_parent;
+    const Vec3<S> w_in = rotate_to_child(kind, ca, sa, c, s, w);
+    const Vec3<S> wd_in = rotate_to_child(kind, ca, sa, c, s, wd);
+    vd = rotate_to_child(kind, ca, sa, c, s, vd_parent);
     if (model.type[i] == JointType::kRevolute) {
-      // z_i x (w_in) etc. written out: the joint axis is z.
+      // w_in x (qd z) and the joint's own rates, written out: the joint axis is z.
       w = w_in;
       w.z() += qd[k];
       wd = wd_in;
@@ -56,15 +59,24 @@ void rnea_passes(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q
   }
   // Inward: add each child's wrench, moved into the parent's frame and origin.
   for (std::size_t i = static_cast<std::size_t>(N) - 1; i > 0; --i) {
-    const Vec3<S> f_child = data.R[i] * data.force[i];
+    const AlphaKind kind = model.alpha_kind[i];
+    const S ca = model.cos_alpha[i], sa = model.sin_alpha[i];
+    const S c = data.cos_phi[i], s = data.sin_phi[i];
+    const Vec3<S> f_child = rotate_to_parent(kind, ca, sa, c, s, data.force[i]);
     data.force[i - 1] += f_child;
-    data.moment[i - 1] += data.R[i] * data.moment[i] + data.p[i].cross(f_child);
+    data.moment[i - 1] += rotate_to_parent(kind, ca, sa, c, s, data.moment[i]) + data.p[i].cross(f_child);
   }
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     data.tau[k] = model.type[i] == JointType::kRevolute ? data.moment[i].z()
                                                          : data.force[i].dot(model.axis[i]);
   }
+  // The base's wrench on link 1, in frame 0 axes, for mount_wrench().
+  const S c0 = data.cos_phi[0], s0 = data.sin_phi[0];
+  data.base_force_N = rotate_to_parent(model.alpha_kind[0], model.cos_alpha[0], model.sin_alpha[0], c0, s0,
+                                       data.force[0]);
+  data.base_moment_Nm = rotate_to_parent(model.alpha_kind[0], model.cos_alpha[0], model.sin_alpha[0], c0, s0,
+                                         data.moment[0]);
 }
 
 }  // namespace detail
@@ -74,7 +86,7 @@ void rnea_passes(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q
 template <typename S, int N>
 const VecN<S, N>& rnea(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q,
                        const VecN<S, N>& qd, const VecN<S, N>& qdd, const BaseMotion<S>& base) {
-  update_joint_transforms(model, data, q);
+  update_joint_angles(model, data, q);
   detail::rnea_passes(model, data, qd, qdd, base);
   return data.tau;
 }

@@ -1,0 +1,109 @@
+// Runs one benchmarked function K times, for instruction counting under callgrind:
+// the difference between two runs (K1, K2) divided by K2 - K1 is the cost of one
+// call, free of start-up. scripts/bench.sh does this for every function listed here.
+//   usage: boomrt-callcount NAME K
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "boom_bench_states.hpp"
+
+#if BOOMRT_HAVE_KDL
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+
+#include "kdl_reference.hpp"
+#endif
+
+namespace {
+
+volatile double g_sink = 0;
+
+using namespace boomrt;
+using namespace boomrt::bench;
+
+void run_rnea(long k_calls) {
+  const BoomBench& b = boom_bench();
+  Data<double, 5> data;
+  for (long k = 0; k < k_calls; ++k) {
+    const BoomState& s = b.states[static_cast<std::size_t>(k) % kStates];
+    g_sink = g_sink + rnea(b.model, data, s.q, s.qd, s.qdd)[1];
+    g_sink = g_sink + cg_wrench(b.model, mount_wrench(data)).moment_Nm.y();
+  }
+}
+
+void run_mass_matrix(long k_calls) {
+  const BoomBench& b = boom_bench();
+  Data<double, 5> data;
+  for (long k = 0; k < k_calls; ++k) {
+    g_sink = g_sink + mass_matrix(b.model, data, b.states[static_cast<std::size_t>(k) % kStates].q)(1, 2);
+  }
+}
+
+void run_forward_dynamics(long k_calls) {
+  const BoomBench& b = boom_bench();
+  Data<double, 5> data;
+  for (long k = 0; k < k_calls; ++k) {
+    const BoomState& s = b.states[static_cast<std::size_t>(k) % kStates];
+    forward_dynamics(b.model, data, s.q, s.qd, s.tau);
+    g_sink = g_sink + data.qdd[0];
+  }
+}
+
+#if BOOMRT_HAVE_KDL
+void run_kdl_rnea(long k_calls) {
+  const BoomBench& b = boom_bench();
+  KDL::Chain chain = test::kdl_chain(b.params);
+  KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(0, 0, -b.params.gravity_mps2));
+  KDL::Wrenches ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
+  KDL::JntArray q(5), qd(5), qdd(5), tau(5);
+  for (long k = 0; k < k_calls; ++k) {
+    const BoomState& s = b.states[static_cast<std::size_t>(k) % kStates];
+    // Copies are part of the loop for both: boomrt reads the same Eigen vectors.
+    q.data = s.q;
+    qd.data = s.qd;
+    qdd.data = s.qdd;
+    solver.CartToJnt(q, qd, qdd, ext, tau);
+    g_sink = g_sink + tau(1);
+  }
+}
+#endif
+
+struct Entry {
+  const char* name;
+  void (*run)(long);
+};
+
+const Entry kEntries[] = {
+    {"rnea", run_rnea},
+    {"mass_matrix", run_mass_matrix},
+    {"forward_dynamics", run_forward_dynamics},
+#if BOOMRT_HAVE_KDL
+    {"kdl_rnea", run_kdl_rnea},
+#endif
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: boomrt-callcount NAME K\nnames:");
+    for (const Entry& e : kEntries) std::fprintf(stderr, " %s", e.name);
+    std::fprintf(stderr, "\n");
+    return 2;
+  }
+  char* end = nullptr;
+  const long k = std::strtol(argv[2], &end, 10);
+  if (*end != '\0' || k < 0) {
+    std::fprintf(stderr, "boomrt-callcount: K must be a non-negative integer, got '%s'\n", argv[2]);
+    return 2;
+  }
+  boom_bench();  // set-up outside the counted difference
+  for (const Entry& e : kEntries) {
+    if (std::strcmp(e.name, argv[1]) == 0) {
+      e.run(k);
+      return 0;
+    }
+  }
+  std::fprintf(stderr, "boomrt-callcount: unknown function '%s'\n", argv[1]);
+  return 2;
+}
