@@ -6,6 +6,7 @@
 #include <array>
 
 #include "boomrt/hal/monotonic_clock.hpp"
+#include "boomrt/hal/simulated_clock.hpp"
 #include "boomrt/hal/socketcan_bus.hpp"
 #include "hil_cases.hpp"
 
@@ -309,6 +310,100 @@ void case_link_down_up(Report& r) {
   r.check(ecu.send(ext(kCmd0, 2)) == CanStatus::kOk, "send works after reopen");
 }
 
+void case_reopen_backoff_absolute_time(Report& r) {
+  // The same down/up with a stepped clock: reopen attempts happen exactly when the
+  // absolute due time is reached (10, then 20, 40 ms later), however often the loop calls.
+  hal::SimulatedClock clock{1'000'000};
+  SocketCanBus ecu{clock};
+  r.check(ecu.open(kIf, ecu_config()) == CanStatus::kOk, "open");
+  r.check(set_link(kIf, false), "down");
+  std::array<Frame, 4> rx{};
+  std::size_t n = 0;
+  r.check(ecu.receive(rx, n) == CanStatus::kLinkDown, "ENETDOWN seen");
+  const auto& c = ecu.counters();
+  r.check(ecu.next_reopen_us() == 1'010'000, fmt("first attempt due at +10 ms (%llu)",
+                                                 static_cast<unsigned long long>(ecu.next_reopen_us())));
+  auto calls_until = [&](std::uint64_t t_us) {
+    while (clock.now_us() < t_us) {
+      clock.advance_us(1000);
+      ecu.receive(rx, n);
+      ecu.send(ext(kCmd0, 0));
+    }
+  };
+  calls_until(1'009'000);
+  r.check(c.reopen_attempts == 0, "no attempt before it is due (9 loop cycles)");
+  calls_until(1'010'000);
+  r.check(c.reopen_attempts == 1, "attempt 1 at +10 ms");
+  r.check(ecu.next_reopen_us() == 1'030'000, "attempt 2 due 20 ms later");
+  calls_until(1'029'000);
+  r.check(c.reopen_attempts == 1, "none in between");
+  calls_until(1'030'000);
+  r.check(c.reopen_attempts == 2 && ecu.next_reopen_us() == 1'070'000, "attempt 2 at +30 ms, next at +70 ms");
+  calls_until(1'200'000);
+  r.check(c.reopen_attempts == 4, fmt("attempts capped by backoff max 80 ms: %llu by +200 ms",
+                                      static_cast<unsigned long long>(c.reopen_attempts)));
+  r.check(set_link(kIf, true), "up");
+  const std::uint64_t due = ecu.next_reopen_us();
+  calls_until(due - 1000);
+  r.check(!ecu.link_up(), "still closed until the due time even though the link is up");
+  calls_until(due);
+  r.check(ecu.link_up() && c.reopen_successes == 1, "reopened at the due time");
+}
+
+void case_interface_removed_and_recreated(Report& r) {
+  SocketCanBus ecu{g_clock};
+  r.check(ecu.open(kIf, ecu_config()) == CanStatus::kOk, "open");
+  const pid_t del = spawn({"ip", "link", "del", "dev", kIf});
+  r.check(del > 0 && wait_exit(del, 5000), "ip link del vcan0");
+  std::array<Frame, 4> rx{};
+  std::size_t n = 0;
+  r.check(ecu.receive(rx, n) == CanStatus::kLinkDown, "ENODEV -> link down");
+  for (int i = 0; i < 50; ++i) {
+    ecu.receive(rx, n);
+    sleep_us(1000);
+  }
+  r.check(ecu.counters().reopen_attempts >= 1 && !ecu.link_up(), "reopen attempts fail while the interface is gone");
+  const pid_t add = spawn({"ip", "link", "add", "dev", kIf, "type", "vcan"});
+  r.check(add > 0 && wait_exit(add, 5000), "ip link add vcan0");
+  r.check(set_link(kIf, true), "vcan0 up");
+  for (int i = 0; i < 500 && !ecu.link_up(); ++i) {
+    ecu.receive(rx, n);
+    sleep_us(1000);
+  }
+  r.check(ecu.link_up() && ecu.counters().reopen_successes == 1, "reopened on the new interface (new ifindex)");
+  RawPeer peer(kIf);
+  r.check(peer.send(ext(kPos1, 5)), "peer sends on the new vcan0");
+  std::vector<Frame> got;
+  collect(ecu, got, 1, 300);
+  r.check(got.size() == 1 && got[0].id == kPos1, "frames flow on the recreated interface");
+  r.check(ecu.counters().link_down_events == 1, "one link-down event");
+}
+
+void case_rx_queue_overflow_counted(Report& r) {
+  // A loop that stops reading: the kernel drops what the socket buffer cannot
+  // hold; SO_RXQ_OVFL reports how many, so received + dropped == sent exactly.
+  SocketCanConfig cfg = ecu_config();
+  cfg.receive_buffer_bytes = 1;  // the kernel rounds up to its minimum
+  cfg.max_frames_per_receive = 4096;
+  SocketCanBus ecu{g_clock};
+  r.check(ecu.open(kIf, cfg) == CanStatus::kOk, "open with minimal SO_RCVBUF");
+  RawPeer peer(kIf);
+  constexpr int kSent = 400;
+  for (int i = 0; i < kSent; ++i) r.check(peer.send(ext(i % 2 == 0 ? kPos0 : kPos1, static_cast<std::uint8_t>(i))), "send");
+  sleep_us(50000);
+  std::array<Frame, 4> rx{};
+  std::size_t n = 0;
+  r.check(ecu.receive(rx, n) == CanStatus::kOk, "drain");
+  r.check(peer.send(ext(kPos0, 1)), "one more frame carries the drop count");
+  sleep_us(20000);
+  ecu.receive(rx, n);
+  const auto& c = ecu.counters();
+  r.note(fmt("received %llu, kernel dropped %llu of %d", static_cast<unsigned long long>(c.rx_frames),
+             static_cast<unsigned long long>(c.rx_queue_overflow), kSent + 1));
+  r.check(c.rx_queue_overflow > 0, "the overflow happened and was counted");
+  r.check(c.rx_frames + c.rx_queue_overflow == kSent + 1, "received + dropped == sent");
+}
+
 void case_enobufs_full_tx_queue(Report& r) {
   // vcan delivers in its xmit routine and declares IFF_NO_QUEUE, so a small
   // txqueuelen alone never fills (measured below), and a small SO_SNDBUF gives
@@ -325,16 +420,19 @@ void case_enobufs_full_tx_queue(Report& r) {
   r.check(add_pfifo_root(kIf, 0), "root pfifo limit 0 on vcan0 (rtnetlink)");
   const std::uint64_t before = ecu.counters().tx_no_buffer;
   int no_buffer = 0;
-  std::uint64_t max_call_us = 0;
+  std::vector<std::uint64_t> call_us;
   for (int i = 0; i < 100; ++i) {
     const std::uint64_t t0 = g_clock.now_us();
     no_buffer += ecu.send(ext(kCmd0, static_cast<std::uint8_t>(i))) == CanStatus::kNoBuffer;
-    max_call_us = std::max(max_call_us, g_clock.now_us() - t0);
+    call_us.push_back(g_clock.now_us() - t0);
   }
+  std::sort(call_us.begin(), call_us.end());
+  const std::uint64_t max_call_us = call_us.back();
   r.check(no_buffer == 100, fmt("send returned kNoBuffer %d of 100 times", no_buffer));
   r.check(ecu.counters().tx_no_buffer - before == 100, "tx_no_buffer counted each");
   r.check(ecu.link_up(), "ENOBUFS is not a link failure");
-  r.note(fmt("max send() with a full queue: %llu us (non-blocking socket)", static_cast<unsigned long long>(max_call_us)));
+  r.note(fmt("send() with a full queue: median %llu us, max %llu us (TCG guest; non-blocking socket)",
+             static_cast<unsigned long long>(call_us[call_us.size() / 2]), static_cast<unsigned long long>(max_call_us)));
   r.check(del_root_qdisc(kIf), "qdisc removed");
   r.check(ecu.send(ext(kCmd0, 1)) == CanStatus::kOk, "send works again");
 

@@ -19,6 +19,9 @@ void case_wrong_dlc(Report& r);
 void case_remote_frame(Report& r);
 void case_error_frames(Report& r);
 void case_link_down_up(Report& r);
+void case_reopen_backoff_absolute_time(Report& r);
+void case_interface_removed_and_recreated(Report& r);
+void case_rx_queue_overflow_counted(Report& r);
 void case_enobufs_full_tx_queue(Report& r);
 void case_bad_interface_names(Report& r);
 // Codec / E2E level (hil_e2e_cases.cpp).
