@@ -88,14 +88,15 @@ EncodeStatus put_physical(Payload& d, const SignalSpec& s, S value) {
 template <typename S>
 S get_physical(const Payload& d, const SignalSpec& s, bool& out_of_range) {
   double v = static_cast<double>(get_raw(d, s)) * s.factor + s.offset;
-  // Half a step of slack: min/max are rounded to raw steps on the encode side.
+  // Within half a step of a limit is the limit itself (raw * factor may land a
+  // rounding error beyond it); further out is a sender outside the range.
   const double slack = 0.5 * s.factor;
-  if (v < s.min - slack) {
+  if (v < s.min) {
+    out_of_range = out_of_range || v < s.min - slack;
     v = s.min;
-    out_of_range = true;
-  } else if (v > s.max + slack) {
+  } else if (v > s.max) {
+    out_of_range = out_of_range || v > s.max + slack;
     v = s.max;
-    out_of_range = true;
   }
   return static_cast<S>(v);
 }
