@@ -55,6 +55,22 @@ BuildStatus build_truck(const TruckParams<S>& p, TruckModel<S>& model, TruckFiel
     m.edge_normal_y[e] = dx / len;
     m.edge_offset_m[e] = m.edge_normal_x[e] * m.x_m[a] + m.edge_normal_y[e] * m.y_m[a];
   }
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const std::size_t a = index(edge_start(static_cast<Edge>(e)));
+    const std::size_t b = index(edge_end(static_cast<Edge>(e)));
+    const Vec3<S> pa(m.x_m[a], m.y_m[a], -p.cg_height_m);
+    const Vec3<S> pb(m.x_m[b], m.y_m[b], -p.cg_height_m);
+    const Vec3<S> axis = (pb - pa).normalized();
+    const Vec3<S> l = pb - axis.dot(pb) * axis;  // from the CG, normal to the axis
+    const S l_norm = l.norm();
+    m.tip_axis[e] = axis;
+    m.tip_couple_per_Nm[e] = (l / l_norm).cross(axis) / l_norm;
+    m.tip_normal_out_m[e] = -(l.x() * m.edge_normal_x[e] + l.y() * m.edge_normal_y[e]);
+    m.tip_normal_up_m[e] = l.z();
+  }
+  for (std::size_t i = 0; i < kCorners; ++i) {
+    m.unsprung_first_moment_kgm += m.unsprung_mass_kg[i] * Vec3<S>(m.x_m[i], m.y_m[i], -p.cg_height_m);
+  }
   // Reference: free-length springs and tires (zero preload), level ground, no boom.
   TruckInputs<S> level;
   level.gravity_mps2 = Vec3<S>(S(0), S(0), -p.gravity_mps2);
@@ -69,6 +85,7 @@ BuildStatus build_truck(const TruckParams<S>& p, TruckModel<S>& model, TruckFiel
     const S s = ref.state.heave_m + m.y_m[i] * ref.state.roll_rad - m.x_m[i] * ref.state.pitch_rad;
     m.spring_preload_N[i] = m.spring_rate_Npm[i] * (ref.state.wheel_m[i] - s);
     m.static_load_N[i] = -m.tire_rate_Npm[i] * ref.state.wheel_m[i];
+    m.inverse_static_load_perN[i] = S(1) / m.static_load_N[i];
   }
   model = m;
   return BuildStatus::kOk;

@@ -51,6 +51,17 @@ struct TruckModel {
   std::array<S, kEdges> edge_normal_x{};
   std::array<S, kEdges> edge_normal_y{};
   std::array<S, kEdges> edge_offset_m{};
+
+  // Force-angle geometry per edge (tipping axis at the ground, cg_height below the
+  // CG), constant for the truck: the axis direction, the normal l from the CG to
+  // the axis (its outward and vertical components), and the direction of the
+  // equivalent force of a unit moment about the axis, (l^ x a^) / |l|.
+  std::array<Vec3<S>, kEdges> tip_axis{};
+  std::array<Vec3<S>, kEdges> tip_couple_per_Nm{};
+  std::array<S, kEdges> tip_normal_out_m{};
+  std::array<S, kEdges> tip_normal_up_m{};
+  Vec3<S> unsprung_first_moment_kgm = Vec3<S>::Zero();  // sum m_u,i (x_i, y_i, -h)
+  Corners<S> inverse_static_load_perN{};
 };
 
 }  // namespace truck

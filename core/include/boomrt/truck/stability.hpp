@@ -60,7 +60,7 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
   // (a) load ratio.
   st.min_load_ratio = std::numeric_limits<S>::max();
   for (std::size_t i = 0; i < kCorners; ++i) {
-    const S r = loads.load_N[i] / m.static_load_N[i];
+    const S r = loads.load_N[i] * m.inverse_static_load_perN[i];
     if (r < st.min_load_ratio) {
       st.min_load_ratio = r;
       st.min_load_corner = static_cast<Corner>(i);
@@ -82,33 +82,22 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
     st.cop_margin_m = -std::numeric_limits<S>::max();
     st.cop_edge = Edge::kNone;
   }
-  // (c) force angle.
-  const S h = m.cg_height_m;
+  // (c) force angle, with the per-edge geometry precomputed in the model.
   const Vec3<S> f_r = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
-  Vec3<S> n_r = cg_wrench.moment_Nm;
-  for (std::size_t i = 0; i < kCorners; ++i) {
-    n_r += Vec3<S>(m.x_m[i], m.y_m[i], -h).cross(m.unsprung_mass_kg[i] * gravity_mps2);
-  }
+  const Vec3<S> n_r = cg_wrench.moment_Nm + m.unsprung_first_moment_kgm.cross(gravity_mps2);
   const S f_norm = f_r.norm();
   st.force_angle_rad = std::numeric_limits<S>::max();
   for (std::size_t e = 0; e < kEdges; ++e) {
-    const std::size_t a = index(edge_start(static_cast<Edge>(e)));
-    const std::size_t b = index(edge_end(static_cast<Edge>(e)));
-    const Vec3<S> pa(m.x_m[a], m.y_m[a], -h);
-    const Vec3<S> pb(m.x_m[b], m.y_m[b], -h);
-    const Vec3<S> axis = (pb - pa).normalized();
-    const Vec3<S> l = pb - axis.dot(pb) * axis;  // reference point (origin) to the axis
-    const S l_norm = l.norm();
-    const Vec3<S> f_perp = f_r - axis.dot(f_r) * axis;
-    const Vec3<S> n_axis = axis.dot(n_r) * axis;
-    const Vec3<S> f_star = f_perp + (l / l_norm).cross(n_axis) / l_norm;
+    const Vec3<S>& axis = m.tip_axis[e];
+    // f* = f_r without its component along the axis, plus the moment about the
+    // axis as an equivalent force at l.
+    const Vec3<S> f_star = f_r - axis.dot(f_r) * axis + axis.dot(n_r) * m.tip_couple_per_Nm[e];
     // In the plane normal to the axis: u outward (horizontal), w up. Stable when
     // f* points inside l, i.e. the 2-D cross product l x f* is negative.
-    const S out_x = -m.edge_normal_x[e], out_y = -m.edge_normal_y[e];
-    const S l_u = l.x() * out_x + l.y() * out_y, l_w = l.z();
-    const S f_u = f_star.x() * out_x + f_star.y() * out_y, f_w = f_star.z();
-    const S cross = l_u * f_w - l_w * f_u;
-    const S theta = std::atan2(-cross, l_u * f_u + l_w * f_w);
+    const S f_u = -(f_star.x() * m.edge_normal_x[e] + f_star.y() * m.edge_normal_y[e]);
+    const S f_w = f_star.z();
+    const S l_u = m.tip_normal_out_m[e], l_w = m.tip_normal_up_m[e];
+    const S theta = std::atan2(l_w * f_u - l_u * f_w, l_u * f_u + l_w * f_w);
     st.edge_angle_rad[e] = theta;
     if (theta < st.force_angle_rad) {
       st.force_angle_rad = theta;
