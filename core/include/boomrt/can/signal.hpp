@@ -23,25 +23,30 @@ struct SignalSpec {
 
 using Payload = std::array<std::uint8_t, 8>;
 
+// The payload as one little-endian 64-bit word: Intel signals are then plain
+// shifts and masks.
+constexpr std::uint64_t load_le(const Payload& d) {
+  std::uint64_t w = 0;
+  for (unsigned i = 8; i-- > 0;) w = (w << 8) | d[i];
+  return w;
+}
+
+constexpr void store_le(Payload& d, std::uint64_t w) {
+  for (unsigned i = 0; i < 8; ++i) d[i] = static_cast<std::uint8_t>((w >> (8U * i)) & 0xFFU);
+}
+
+constexpr std::uint64_t low_mask(unsigned length) {
+  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1U;
+}
+
+// Caller guarantees start + length <= 64.
 constexpr void put_bits(Payload& d, unsigned start, unsigned length, std::uint64_t raw) {
-  for (unsigned i = 0; i < length; ++i) {
-    const unsigned bit = start + i;
-    const auto mask = static_cast<std::uint8_t>(1U << (bit % 8U));
-    if (((raw >> i) & 1U) != 0) {
-      d[bit / 8U] = static_cast<std::uint8_t>(d[bit / 8U] | mask);
-    } else {
-      d[bit / 8U] = static_cast<std::uint8_t>(d[bit / 8U] & static_cast<std::uint8_t>(~mask));
-    }
-  }
+  const std::uint64_t mask = low_mask(length) << start;
+  store_le(d, (load_le(d) & ~mask) | ((raw << start) & mask));
 }
 
 constexpr std::uint64_t get_bits(const Payload& d, unsigned start, unsigned length) {
-  std::uint64_t raw = 0;
-  for (unsigned i = 0; i < length; ++i) {
-    const unsigned bit = start + i;
-    raw |= static_cast<std::uint64_t>((d[bit / 8U] >> (bit % 8U)) & 1U) << i;
-  }
-  return raw;
+  return (load_le(d) >> start) & low_mask(length);
 }
 
 // Raw value of a signal, sign-extended when the signal is signed.
