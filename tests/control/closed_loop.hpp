@@ -83,7 +83,7 @@ inline LoopResult run_loop(const VecN<double, 4>& q_start, const VecN<double, 4>
       qd_ref = s.qd;
       qdd_ref = s.qdd;
     }
-    VecN<double, 4> tau;
+    VecN<double, 4> tau = VecN<double, 4>::Zero();
     switch (opt.law) {
       case Law::kPd: tau = control::pd_effort(pd, q_ref, qd_ref, q, qd); break;
       case Law::kPdGravity:

@@ -63,7 +63,7 @@ TEST(ControlNoAlloc, HundredThousandTicks) {
       const auto lim_out = env.limit(ref.current().qd, margin, margin - 0.01);
       const auto& s = ref.step(dt, lim_out.velocity_scale);
       const auto& x = est.state();
-      Vec4 tau;
+      Vec4 tau = Vec4::Zero();
       if ((k / 20000) % 2 == 0) {
         tau = pd_gravity_effort(pd, s.q, s.qd, x.q, x.qd, boomrt::gravity_torques(plant.model, data, x.q));
       } else {
