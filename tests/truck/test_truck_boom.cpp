@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "boomrt/core/boom.hpp"
+#include "boomrt/truck/boom_load_cases.hpp"
 #include "boomrt/truck/truck.hpp"
 #include "default_boom.hpp"
 #include "truck_test_util.hpp"
@@ -162,7 +163,7 @@ struct CaseSet {
 
 // Every combination of joint positions on a grid spanning the joint ranges, for
 // each gravity direction.
-CaseSet grid(double payload_kg, double turntable_step_deg, const std::vector<double>& downhill_deg,
+CaseSet grid_cases(double payload_kg, double turntable_step_deg, const std::vector<double>& downhill_deg,
              double slope_rad) {
   Boom boom(payload_kg);
   CaseSet set;
@@ -211,14 +212,14 @@ TEST(TruckWithBoom, AnsiA92StabilityCheck) {
   const auto truck = boomrt::test::default_truck_model();
   const bt::StabilityThresholds<double> thr;
 
-  const CaseSet level = grid(1.5 * kRatedKg, 5.0, {0.0}, 0.0);
+  const CaseSet level = grid_cases(1.5 * kRatedKg, 5.0, {0.0}, 0.0);
   const auto c_level = bt::check_stability_cases(truck, level.wrenches.data(), level.gravities.data(),
                                                  level.wrenches.size(), thr);
   print_check("A92.2 level, 1.5 x 159 kg", c_level, level);
 
   std::vector<double> dirs;
   for (double d = 0; d < 360.0; d += 15.0) dirs.push_back(d);
-  const CaseSet slope = grid(1.33 * kRatedKg, 15.0, dirs, 5.0 * kDeg);
+  const CaseSet slope = grid_cases(1.33 * kRatedKg, 15.0, dirs, 5.0 * kDeg);
   const auto c_slope = bt::check_stability_cases(truck, slope.wrenches.data(), slope.gravities.data(),
                                                  slope.wrenches.size(), thr);
   print_check("A92.2 5 deg slope, 1.33 x 159 kg", c_slope, slope);
@@ -232,7 +233,7 @@ TEST(TruckWithBoom, AnsiA92StabilityCheck) {
   EXPECT_LT(c_slope.worst_force_angle_rad, c_level.worst_force_angle_rad);
   EXPECT_EQ(c_level.rejected_cases, 0u);
   // More payload is less stable: the rated load alone is better than 1.5x.
-  const CaseSet rated = grid(kRatedKg, 5.0, {0.0}, 0.0);
+  const CaseSet rated = grid_cases(kRatedKg, 5.0, {0.0}, 0.0);
   const auto c_rated = bt::check_stability_cases(truck, rated.wrenches.data(), rated.gravities.data(),
                                                  rated.wrenches.size(), thr);
   EXPECT_GT(c_rated.worst_force_angle_Nrad, c_level.worst_force_angle_Nrad);
@@ -240,4 +241,42 @@ TEST(TruckWithBoom, AnsiA92StabilityCheck) {
   // flips them fails here and gets the document updated.
   EXPECT_EQ(c_level.tip_over_cases, 0u);
   EXPECT_EQ(c_slope.tip_over_cases, 0u);
+}
+
+// The core's streaming A92.2 check (what a tool calls) against the explicit case
+// lists above, on a coarser grid: the same worst cases, to rounding.
+TEST(TruckWithBoom, CoreA92CheckMatchesExplicitCases) {
+  const auto truck = boomrt::test::default_truck_model();
+  const bt::StabilityThresholds<double> thr;
+  bt::PoseGrid<double, 5, 24> grid;
+  grid.set_uniform(0, 0.0, 345.0 * kDeg, 24);
+  grid.set_uniform(1, 0.0, 90.0 * kDeg, 7);
+  const double uppers[] = {-13.5, 0, 20, 40, 60, 80};
+  grid.count[2] = 6;
+  for (std::size_t k = 0; k < 6; ++k) grid.values[2][k] = uppers[k] * kDeg;
+  grid.set_uniform(3, 0.0, 1.2, 2);
+  grid.set_uniform(4, 0.0, 76.0 * kDeg, 2);
+  ASSERT_EQ(grid.size(), 24u * 7u * 6u * 2u * 2u);
+  const auto r = bt::a92_stability_check(boomrt::test::default_boom_params(kRatedKg), kRatedKg, truck,
+                                         grid, 24, thr);
+  ASSERT_EQ(r.status, bt::A92Status::kOk);
+
+  const CaseSet level = grid_cases(1.5 * kRatedKg, 15.0, {0.0}, 0.0);
+  const auto c_level = bt::check_stability_cases(truck, level.wrenches.data(), level.gravities.data(),
+                                                 level.wrenches.size(), thr);
+  std::vector<double> dirs;
+  for (double d = 0; d < 360.0; d += 15.0) dirs.push_back(d);
+  const CaseSet slope = grid_cases(1.33 * kRatedKg, 15.0, dirs, 5.0 * kDeg);
+  const auto c_slope = bt::check_stability_cases(truck, slope.wrenches.data(), slope.gravities.data(),
+                                                 slope.wrenches.size(), thr);
+  EXPECT_EQ(r.level.cases, c_level.cases);
+  EXPECT_EQ(r.slope.cases, c_slope.cases);
+  EXPECT_NEAR(r.level.worst_force_angle_Nrad, c_level.worst_force_angle_Nrad, 1e-9);
+  EXPECT_NEAR(r.slope.worst_force_angle_Nrad, c_slope.worst_force_angle_Nrad, 1e-9);
+  EXPECT_NEAR(r.level.worst_cop_margin_m, c_level.worst_cop_margin_m, 1e-12);
+  EXPECT_NEAR(r.slope.worst_min_load_ratio, c_slope.worst_min_load_ratio, 1e-12);
+  // (worst_case indices may differ: left and right mirror poses tie to rounding)
+  EXPECT_EQ(r.pass, c_level.pass && c_slope.pass);
+  std::printf("core A92.2 check on the 15-degree grid: %s (level %.1f N rad, slope %.1f N rad)\n",
+              r.pass ? "PASS" : "FAIL", r.level.worst_force_angle_Nrad, r.slope.worst_force_angle_Nrad);
 }

@@ -3,6 +3,7 @@
 // stability measure for a CG wrench on a given slope; and a check over many cases
 // (poses, loads, slopes) such as the ANSI A92.2 stability tests.
 #include <cstddef>
+#include <limits>
 
 #include "boomrt/truck/quasi_static.hpp"
 #include "boomrt/truck/stability.hpp"
@@ -76,41 +77,60 @@ struct StabilityCheck {
   Edge critical_edge = Edge::kNone; // its edge
 };
 
+namespace detail {
+
+template <typename S>
+void start_check(StabilityCheck<S>& c) {
+  c = StabilityCheck<S>{};
+  c.worst_min_load_ratio = std::numeric_limits<S>::max();
+  c.worst_cop_margin_m = std::numeric_limits<S>::max();
+  c.worst_force_angle_Nrad = std::numeric_limits<S>::max();
+  c.worst_force_angle_rad = std::numeric_limits<S>::max();
+}
+
+template <typename S>
+void add_case(StabilityCheck<S>& c, const TruckAssessment<S>& a, std::size_t k) {
+  ++c.cases;
+  if (a.status == QuasiStaticStatus::kRejectedInput) {
+    ++c.rejected_cases;
+    return;
+  }
+  if (a.stability.tip_over) ++c.tip_over_cases;
+  if (a.status == QuasiStaticStatus::kOk && a.contacts < kCorners) ++c.lifted_wheel_cases;
+  if (a.stability.min_load_ratio < c.worst_min_load_ratio) {
+    c.worst_min_load_ratio = a.stability.min_load_ratio;
+  }
+  if (a.stability.cop_margin_m < c.worst_cop_margin_m) c.worst_cop_margin_m = a.stability.cop_margin_m;
+  if (a.stability.force_angle_Nrad < c.worst_force_angle_Nrad) {
+    c.worst_force_angle_Nrad = a.stability.force_angle_Nrad;
+    c.worst_force_angle_rad = a.stability.force_angle_rad;
+    c.worst_case = k;
+    c.critical_edge = a.stability.critical_edge;
+  }
+}
+
+template <typename S>
+void finish_check(StabilityCheck<S>& c) {
+  c.pass = c.cases > 0 && c.rejected_cases == 0 && c.tip_over_cases == 0 &&
+           c.worst_min_load_ratio > S(0) && c.worst_cop_margin_m > S(0) &&
+           c.worst_force_angle_Nrad > S(0);
+}
+
+}  // namespace detail
+
 template <typename S>
 StabilityCheck<S> check_stability_cases(const TruckModel<S>& m, const Wrench<S>* cg_wrenches,
                                         const Vec3<S>* gravities_mps2, std::size_t count,
                                         const StabilityThresholds<S>& thr) {
   StabilityCheck<S> c;
-  c.cases = count;
-  c.worst_min_load_ratio = std::numeric_limits<S>::max();
-  c.worst_cop_margin_m = std::numeric_limits<S>::max();
-  c.worst_force_angle_Nrad = std::numeric_limits<S>::max();
-  c.worst_force_angle_rad = std::numeric_limits<S>::max();
+  detail::start_check(c);
   for (std::size_t k = 0; k < count; ++k) {
     TruckInputs<S> in;
     in.cg_wrench = cg_wrenches[k];
     in.gravity_mps2 = gravities_mps2[k];
-    const TruckAssessment<S> a = assess_truck(m, in, thr);
-    if (a.status == QuasiStaticStatus::kRejectedInput) {
-      ++c.rejected_cases;
-      continue;
-    }
-    if (a.stability.tip_over) ++c.tip_over_cases;
-    if (a.status == QuasiStaticStatus::kOk && a.contacts < kCorners) ++c.lifted_wheel_cases;
-    if (a.stability.min_load_ratio < c.worst_min_load_ratio) {
-      c.worst_min_load_ratio = a.stability.min_load_ratio;
-    }
-    if (a.stability.cop_margin_m < c.worst_cop_margin_m) c.worst_cop_margin_m = a.stability.cop_margin_m;
-    if (a.stability.force_angle_Nrad < c.worst_force_angle_Nrad) {
-      c.worst_force_angle_Nrad = a.stability.force_angle_Nrad;
-      c.worst_force_angle_rad = a.stability.force_angle_rad;
-      c.worst_case = k;
-      c.critical_edge = a.stability.critical_edge;
-    }
+    detail::add_case(c, assess_truck(m, in, thr), k);
   }
-  c.pass = count > 0 && c.rejected_cases == 0 && c.tip_over_cases == 0 &&
-           c.worst_min_load_ratio > S(0) && c.worst_cop_margin_m > S(0) &&
-           c.worst_force_angle_Nrad > S(0);
+  detail::finish_check(c);
   return c;
 }
 
