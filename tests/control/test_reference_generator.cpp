@@ -232,4 +232,55 @@ TEST(ReferenceGenerator, TimeScalingScalesVelocity) {
   EXPECT_EQ(b.current().qd, Vec4::Zero());
 }
 
+// Commanding the current position at rest with no duration is a zero-length move.
+TEST(ReferenceGenerator, ZeroLengthMove) {
+  ReferenceGenerator<double, 4> gen;
+  gen.configure(boom_limits());
+  const Vec4 q(0.1, 0.2, 0.3, 0.4);
+  gen.reset(q);
+  EXPECT_EQ(gen.command(q, 0.0), ReferenceStatus::kOk);
+  const auto& s = gen.step(kDt);
+  EXPECT_TRUE(s.arrived);
+  EXPECT_EQ(s.q, q);
+  EXPECT_EQ(s.qd, Vec4::Zero());
+}
+
+// Single precision, 5 joints (the default boom on an FPU-only-float ECU): limits hold
+// and the move arrives at the requested time within one tick.
+TEST(ReferenceGenerator, FloatFiveJoints) {
+  using Vec5f = VecN<float, 5>;
+  ReferenceGenerator<float, 5> gen;
+  ReferenceLimits<float, 5> lim;
+  lim.q_min << -0.26f, 0.0f, -0.23f, 0.0f, 0.0f;
+  lim.q_max << 6.45f, 1.57f, 1.39f, 1.2f, 1.32f;
+  lim.qd_max << 0.3f, 0.2f, 0.25f, 0.3f, 0.4f;
+  lim.qdd_max << 0.3f, 0.2f, 0.3f, 0.3f, 0.5f;
+  ASSERT_EQ(gen.configure(lim), boomrt::control::ReferenceConfigError::kOk);
+  gen.reset(Vec5f(0.0f, 0.26f, 0.0f, 0.0f, 0.0f));
+  const Vec5f target(1.0472f, 0.5f, 0.52f, 1.0f, 0.3f);
+  ASSERT_EQ(gen.command(target, 8.0f), ReferenceStatus::kOk);
+  int k = 0;
+  while (!gen.step(1e-3f).arrived && k < 20000) {
+    ++k;
+    const auto& s = gen.current();
+    for (int i = 0; i < 5; ++i) {
+      ASSERT_LE(std::fabs(s.qd[i]), lim.qd_max[i] * 1.0001f);
+      ASSERT_LE(std::fabs(s.qdd[i]), lim.qdd_max[i] * 1.0001f);
+    }
+  }
+  EXPECT_NEAR(k + 1, 8000, 1);
+  EXPECT_EQ(gen.current().q, target);
+  // Mid-motion replan in float.
+  gen.command(Vec5f(0.0f, 0.26f, 0.0f, 0.0f, 0.0f), 4.0f);
+  for (int j = 0; j < 1000; ++j) gen.step(1e-3f);
+  EXPECT_EQ(gen.command(Vec5f(0.5f, 0.4f, 0.2f, 0.6f, 0.2f), 1.0f), ReferenceStatus::kOk);
+  while (!gen.step(1e-3f).arrived) {
+    const auto& s = gen.current();
+    for (int i = 0; i < 5; ++i) {
+      ASSERT_LE(std::fabs(s.qd[i]), lim.qd_max[i] * 1.001f);
+      ASSERT_LE(std::fabs(s.qdd[i]), lim.qdd_max[i] * 1.001f);
+    }
+  }
+}
+
 }  // namespace
