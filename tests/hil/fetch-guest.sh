@@ -24,24 +24,29 @@ apt_retry() {
   return 1
 }
 
-ensure_arm64_lists() {
+ensure_arm64_arch() {
   if ! dpkg --print-foreign-architectures | grep -qx arm64; then
     log "adding dpkg architecture arm64"
     "${sudo_cmd[@]}" dpkg --add-architecture arm64
     apt_retry "${sudo_cmd[@]}" apt-get update -q >/dev/null
   fi
-  if ! apt-cache show busybox-static:arm64 >/dev/null 2>&1; then
-    apt_retry "${sudo_cmd[@]}" apt-get update -q >/dev/null
-  fi
+}
+
+# The kernel package linux-image-arm64:arm64 depends on today (empty if apt has no arm64 lists).
+resolve_kernel() {
+  apt-cache depends linux-image-arm64:arm64 2>/dev/null |
+    awk '/Depends: linux-image-[0-9]/ {sub(":arm64", "", $2); print $2; exit}'
 }
 
 # Newest cached deb for a package name (offline fallback).
 cached_deb() { ls -1 "$debs/$1"_*_arm64.deb 2>/dev/null | sort -V | tail -n 1; }
 
 # Downloads pkg:arm64 at apt's candidate version unless that exact deb is cached.
+# apt-cache is slow on a multiarch host (seconds per call): one policy call for all.
+candidate() { awk -v p="$1:arm64:" '$1 == p {f = 1; next} f && /Candidate:/ {print $2; exit}' <<<"$policy"; }
 fetch() {
   local pkg="$1" version file
-  version="$(apt-cache policy "$pkg:arm64" 2>/dev/null | awk '/Candidate:/ {print $2}')"
+  version="$(candidate "$pkg")"
   if [ -z "$version" ] || [ "$version" = "(none)" ]; then
     file="$(cached_deb "$pkg")"
     [ -n "$file" ] || { log "cannot resolve $pkg:arm64 and nothing cached"; return 1; }
@@ -69,12 +74,11 @@ unpack() {  # deb -> cached extraction dir (once per deb)
   echo "$dir"
 }
 
-online=1
-ensure_arm64_lists || online=0
-kernel_pkg=""
-if [ "$online" = 1 ]; then
-  kernel_pkg="$(apt-cache depends linux-image-arm64:arm64 2>/dev/null |
-    awk '/Depends: linux-image-[0-9]/ {sub(":arm64", "", $2); print $2; exit}')"
+ensure_arm64_arch || true
+kernel_pkg="$(resolve_kernel)"
+if [ -z "$kernel_pkg" ]; then
+  apt_retry "${sudo_cmd[@]}" apt-get update -q >/dev/null || true
+  kernel_pkg="$(resolve_kernel)"
 fi
 if [ -z "$kernel_pkg" ]; then
   kdeb="$(ls -1 "$debs"/linux-image-[0-9]*_arm64.deb 2>/dev/null | sort -V | tail -n 1)"
@@ -82,6 +86,7 @@ if [ -z "$kernel_pkg" ]; then
   kernel_pkg="$(basename "$kdeb" | cut -d_ -f1)"
   log "offline: using cached $kernel_pkg"
 fi
+policy="$(apt-cache policy "$kernel_pkg:arm64" busybox-static:arm64 can-utils:arm64 libc6:arm64 2>/dev/null || true)"
 log "kernel package: $kernel_pkg"
 
 # A failure inside $(...) does not stop the script by itself: check each step.
