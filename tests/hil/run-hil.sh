@@ -75,7 +75,7 @@ toolchain="$root/toolchains/aarch64-linux-gnu.cmake"
 cmake -S "$here/guest" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_TOOLCHAIN_FILE="$toolchain" >/dev/null
 cmake --build "$build" -j "$jobs" >/dev/null
 initrd="$build/initrd.gz"
-"$here/build-initramfs.sh" "$guest" "$build/boomrt-hil" "$initrd"
+"$here/build-initramfs.sh" "$guest" "$build/boomrt-hil" "$initrd" "$build/boomrt-hal-unit"
 
 append="console=ttyAMA0 panic=-1 quiet"
 [ -n "$only" ] && append="$append boomrt_hil_only=$only"

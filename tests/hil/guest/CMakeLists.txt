@@ -29,3 +29,23 @@ if(BOOMRT_EIGEN_DIR)
 endif()
 target_link_options(boomrt-hil PRIVATE -static)
 boomrt_strict(boomrt-hil)
+
+# The HAL's unit tests, run inside the guest too, so the SocketCAN paths that the
+# host (no CAN) can only check one way also run against a kernel with CAN.
+# Optional: needs the target's GoogleTest (libgtest-dev:arm64). Linked dynamically:
+# the allocation counter replaces malloc, which a static glibc refuses; the
+# initramfs carries libstdc++, libgcc_s and libm from the cross toolchain.
+find_package(GTest QUIET)
+if(GTest_FOUND)
+  file(GLOB BOOMRT_HAL_TEST_SOURCES ${BOOMRT_ROOT}/tests/hal/test_*.cpp)
+  add_executable(boomrt-hal-unit ${BOOMRT_HAL_TEST_SOURCES} ${BOOMRT_ROOT}/tests/support/alloc_counter.cpp
+                 ${BOOMRT_HAL_SOURCES} ${BOOMRT_CAN_SOURCES})
+  target_include_directories(boomrt-hal-unit PRIVATE ${BOOMRT_ROOT}/tests/support
+                             ${BOOMRT_ROOT}/hal/include ${BOOMRT_ROOT}/core/include)
+  if(BOOMRT_EIGEN_DIR)
+    target_include_directories(boomrt-hal-unit SYSTEM PRIVATE ${BOOMRT_EIGEN_DIR})
+    target_compile_definitions(boomrt-hal-unit PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  endif()
+  target_link_libraries(boomrt-hal-unit PRIVATE GTest::gtest GTest::gtest_main)
+  boomrt_strict(boomrt-hal-unit)
+endif()

@@ -29,5 +29,7 @@ void case_e2e_bad_crc(Report& r);
 void case_e2e_repeated_and_skipped_counters(Report& r);
 void case_e2e_timeout(Report& r);
 void case_candump_log_decoded(Report& r);
+// The HAL's GoogleTest unit tests, on this kernel (hil_main.cpp).
+void case_hal_unit_tests_in_guest(Report& r);
 
 }  // namespace boomrt::hil

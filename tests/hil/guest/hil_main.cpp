@@ -2,10 +2,32 @@
 // (or on a host with vcan). Prints a per-case table and one machine-readable line:
 //   BOOMRT_HIL_RESULT pass=<n> fail=<n> total=<n>
 // Exit code 0 only when every case passed.  usage: boomrt-hil [case-substring]
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "hil_cases.hpp"
+
+namespace boomrt::hil {
+void case_hal_unit_tests_in_guest(Report& r) {
+  const char* exe = "/hil/boomrt-hal-unit";
+  if (access(exe, X_OK) != 0) {
+    r.skip("no /hil/boomrt-hal-unit (built only when the target's GoogleTest is installed)");
+    return;
+  }
+  const char* log = "/tmp/boomrt-hal-unit.log";
+  const pid_t pid = spawn({exe, "--gtest_brief=1"}, log);
+  const int rc = pid > 0 ? wait_status(pid, 120000) : -1;
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("[  PASSED  ]", 0) == 0 || line.rfind("[  FAILED  ]", 0) == 0) r.note(line);
+  }
+  r.check(rc == 0, fmt("GoogleTest exit code %d", rc));
+}
+}  // namespace boomrt::hil
 
 int main(int argc, char** argv) {
   using namespace boomrt::hil;
@@ -26,10 +48,12 @@ int main(int argc, char** argv) {
       {"e2e_repeated_skipped_counters", case_e2e_repeated_and_skipped_counters},
       {"e2e_timeout", case_e2e_timeout},
       {"candump_log_decoded", case_candump_log_decoded},
+      {"hal_unit_tests_in_guest", case_hal_unit_tests_in_guest},
   };
   const char* only = argc > 1 ? argv[1] : nullptr;
   int pass = 0;
   int fail = 0;
+  int skip = 0;
   std::printf("BOOMRT_HIL %-34s %-6s %6s  %s\n", "case", "result", "checks", "detail");
   for (const Case& c : cases) {
     if (only != nullptr && std::strstr(c.name, only) == nullptr) continue;
@@ -37,13 +61,15 @@ int main(int argc, char** argv) {
     const std::uint64_t t0 = mono_us();
     c.run(r);
     const double ms = static_cast<double>(mono_us() - t0) / 1000.0;
-    r.passed() ? ++pass : ++fail;
-    std::printf("BOOMRT_HIL %-34s %-6s %6d  %.0f ms\n", c.name, r.passed() ? "PASS" : "FAIL", r.checks(), ms);
+    const char* verdict = r.skipped() && r.passed() ? "SKIP" : r.passed() ? "PASS" : "FAIL";
+    (r.skipped() && r.passed()) ? ++skip : r.passed() ? ++pass : ++fail;
+    std::printf("BOOMRT_HIL %-34s %-6s %6d  %.0f ms\n", c.name, verdict, r.checks(), ms);
+    if (r.skipped()) std::printf("BOOMRT_HIL   skipped: %s\n", r.skip_reason().c_str());
     for (const auto& n : r.notes()) std::printf("BOOMRT_HIL   note: %s\n", n.c_str());
     for (const auto& f : r.failures()) std::printf("BOOMRT_HIL   FAILED: %s\n", f.c_str());
     std::fflush(stdout);
   }
-  std::printf("BOOMRT_HIL_RESULT pass=%d fail=%d total=%d\n", pass, fail, pass + fail);
+  std::printf("BOOMRT_HIL_RESULT pass=%d fail=%d skip=%d total=%d\n", pass, fail, skip, pass + fail + skip);
   std::fflush(stdout);
   return fail == 0 && pass > 0 ? 0 : 1;
 }

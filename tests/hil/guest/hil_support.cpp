@@ -226,4 +226,14 @@ bool wait_exit(pid_t pid, int timeout_ms) {
   return false;
 }
 
+int wait_status(pid_t pid, int timeout_ms) {
+  for (int i = 0; i < timeout_ms; ++i) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    sleep_us(1000);
+  }
+  stop(pid, SIGKILL);
+  return -1;
+}
+
 }  // namespace boomrt::hil

@@ -19,6 +19,9 @@ class Report {
  public:
   bool check(bool ok, const std::string& what);
   void note(const std::string& info) { notes_.push_back(info); }
+  void skip(const std::string& reason) { skipped_ = reason; }
+  bool skipped() const { return !skipped_.empty(); }
+  const std::string& skip_reason() const { return skipped_; }
   bool passed() const { return failures_.empty(); }
   const std::vector<std::string>& failures() const { return failures_; }
   const std::vector<std::string>& notes() const { return notes_; }
@@ -27,6 +30,7 @@ class Report {
  private:
   std::vector<std::string> failures_;
   std::vector<std::string> notes_;
+  std::string skipped_;
   int checks_ = 0;
 };
 
@@ -63,6 +67,8 @@ bool set_txqueuelen(const char* ifname, int len);
 pid_t spawn(const std::vector<std::string>& argv, const char* out_path = nullptr);
 bool stop(pid_t pid, int signal_number);  // signals and reaps
 bool wait_exit(pid_t pid, int timeout_ms);  // true if it exited by itself in time
+// Exit code of pid, or -1 when it did not exit normally within timeout_ms (then killed).
+int wait_status(pid_t pid, int timeout_ms);
 
 void sleep_us(std::uint64_t us);
 std::uint64_t mono_us();
