@@ -27,33 +27,41 @@ std::uint32_t semihost_call(std::uint32_t op, const void* arg) {
 
 void write(const char* text) { semihost_call(kSysWrite0, text); }
 
+// 32-bit integer part and the fraction digit by digit, all in the FPU's double
+// arithmetic: no 64-bit integer division or soft-float helpers from libgcc.
 void write_fixed(double v, int decimals) {
-  char buf[48];
-  int n = 0;
   if (!(v == v)) {
     write("nan");
     return;
   }
+  char buf[64];
+  int n = 0;
   if (v < 0) {
     buf[n++] = '-';
     v = -v;
   }
-  double scale = 1.0;
-  for (int i = 0; i < decimals; ++i) scale *= 10.0;
-  if (v * scale >= 1.8e19) {
+  double half_ulp = 0.5;
+  for (int i = 0; i < decimals; ++i) half_ulp /= 10.0;
+  v += half_ulp;
+  if (v >= 4294967295.0) {
     write(n ? "-huge" : "huge");
     return;
   }
-  std::uint64_t fixed = static_cast<std::uint64_t>(v * scale + 0.5);
-  char digits[24];
+  std::uint32_t ipart = static_cast<std::uint32_t>(v);
+  double frac = v - static_cast<double>(ipart);
+  char digits[12];
   int d = 0;
   do {
-    digits[d++] = static_cast<char>('0' + static_cast<int>(fixed % 10u));
-    fixed /= 10u;
-  } while (fixed != 0u || d <= decimals);
-  while (d > 0) {
-    if (d == decimals) buf[n++] = '.';
-    buf[n++] = digits[--d];
+    digits[d++] = static_cast<char>('0' + static_cast<int>(ipart % 10u));
+    ipart /= 10u;
+  } while (ipart != 0u);
+  while (d > 0) buf[n++] = digits[--d];
+  if (decimals > 0) buf[n++] = '.';
+  for (int i = 0; i < decimals && n < 62; ++i) {
+    frac *= 10.0;
+    const int digit = static_cast<int>(frac);
+    buf[n++] = static_cast<char>('0' + digit);
+    frac -= digit;
   }
   buf[n] = '\0';
   write(buf);
