@@ -7,7 +7,7 @@
 #include <limits>
 #include <random>
 
-#include "boomrt/can/message_set.hpp"
+#include "boomrt/can/rx_dispatcher.hpp"
 
 namespace {
 
@@ -216,6 +216,52 @@ TEST(CanCodec, CgWrenchOfAHeavyBoomAtReachFitsWithoutSaturating) {
     EXPECT_NEAR(back.force_N[i], w.force_N[i], 1.0);
     EXPECT_NEAR(back.moment_Nm[i], w.moment_Nm[i], 5.0);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Found by the fuzzer: raw 65535 * 1e-4 lands a rounding error above 6.5535; the
+// decoder must return the limit itself so the value re-encodes without saturating.
+TEST(CanCodec, FullScaleRawDecodesToTheLimitAndReencodesCleanly) {
+  using boomrt::can::Frame;
+  using namespace boomrt::can;
+  Frame f;
+  StabilityMeasures<double> s;
+  s.min_load_ratio = 6.5535;
+  s.cop_margin_m = -3.2768;
+  s.force_angle_rad = 3.2767;
+  ASSERT_EQ(encode<StabilityMessage<double>>(s, 0, CanAddressing{}, f), EncodeStatus::kOk);
+  StabilityMeasures<double> back;
+  FrameInfo info;
+  ASSERT_EQ(decode<StabilityMessage<double>>(f, CanAddressing{}, back, info), DecodeStatus::kOk);
+  EXPECT_EQ(back.min_load_ratio, 6.5535);
+  EXPECT_EQ(back.cop_margin_m, -3.2768);
+  EXPECT_EQ(back.force_angle_rad, 3.2767);
+  Frame again;
+  EXPECT_EQ(encode<StabilityMessage<double>>(back, 0, CanAddressing{}, again), EncodeStatus::kOk);
+  EXPECT_EQ(again.data, f.data);
+}
+
+TEST(CanCodec, FloatFourJointDispatcherDeliversCommands) {
+  using namespace boomrt::can;
+  RxDispatcher<float, 4> rx;
+  rx.configure(CanAddressing{}, RxConfig{}, 0);
+  JointCommands<float, 4> c;
+  c.mode = CommandMode::kEffort;
+  c.effort_Nm_or_N = {95000.0F, -85500.0F, 62000.5F, -37000.0F};
+  std::array<Frame, 2> frames;
+  using M = JointCommandsMessage<float, 4>;
+  ASSERT_EQ(encode_all<M>(c, 5, CanAddressing{}, frames), EncodeStatus::kOk);
+  EXPECT_FALSE(rx.dispatch(frames[0], 10).sample_complete);
+  EXPECT_TRUE(rx.dispatch(frames[1], 11).sample_complete);
+  EXPECT_EQ(rx.joint_commands().value().effort_Nm_or_N, c.effort_Nm_or_N);
+  // A third command frame does not exist for N = 4: unknown group, not routed.
+  Frame third = frames[1];
+  third.id = make_id(2, 0x22, 0x80);
+  EXPECT_EQ(rx.dispatch(third, 12).kind, MessageKind::kNone);
+  EXPECT_EQ(rx.counters().unknown_group, 1U);
 }
 
 }  // namespace

@@ -34,10 +34,13 @@ class MessageSlot {
     sample_complete = false;
     Value tmp = staging_;
     decode_status = decode<M>(f, a, tmp, info, codec);
-    // Which receiver judges a frame that did not decode: its own if its id is one
-    // of ours, else frame 0's (the dispatcher routed it here by group extension).
-    const int k = match_frame(M::kSpec, a, f.id);
-    const unsigned index = k < 0 ? 0U : static_cast<unsigned>(k);
+    // The receiver of the frame's group extension judges it, also when the rest of
+    // the id is wrong (the dispatcher routed it here by group extension).
+    const unsigned ps = parse_id(f.id).pdu_specific();
+    const unsigned index =
+        ps >= M::kSpec.group_extension && ps < M::kSpec.group_extension + kFrames
+            ? ps - M::kSpec.group_extension
+            : 0U;
     const E2EStatus st = rx_[index].on_checked(decode_status, alive_counter(f), now_us);
     if (!usable(st)) return st;
     staging_ = tmp;
