@@ -450,6 +450,49 @@ void case_enobufs_full_tx_queue(Report& r) {
   set_txqueuelen(kIf, 10);
 }
 
+void case_call_cost_profile(Report& r) {
+  // Measurement only (no timing assertion: a TCG guest on a shared host is no
+  // reference): what one send() and one receive() of a 2-frame drain cost here.
+  SocketCanBus ecu{g_clock};
+  r.check(ecu.open(kIf, ecu_config()) == CanStatus::kOk, "open");
+  RawPeer peer(kIf);
+  constexpr int kCycles = 1000;
+  std::vector<std::uint64_t> send_us;
+  std::vector<std::uint64_t> recv_us;
+  std::vector<std::uint64_t> age_us;
+  std::array<Frame, 4> rx{};
+  std::size_t delivered = 0;
+  for (int i = 0; i < kCycles; ++i) {
+    peer.send(ext(kPos0, static_cast<std::uint8_t>(i)));
+    peer.send(ext(kPos1, static_cast<std::uint8_t>(i)));
+    std::uint64_t t0 = g_clock.now_us();
+    ecu.send(ext(kCmd0, static_cast<std::uint8_t>(i)));
+    send_us.push_back(g_clock.now_us() - t0);
+    std::size_t n = 0;
+    t0 = g_clock.now_us();
+    ecu.receive(rx, n);
+    const std::uint64_t t1 = g_clock.now_us();
+    recv_us.push_back(t1 - t0);
+    for (std::size_t k = 0; k < n; ++k) age_us.push_back(t1 - rx[k].timestamp_us);
+    delivered += n;
+  }
+  sleep_us(20000);  // a frame still in the softirq at the last receive() arrives now
+  std::size_t n = 0;
+  ecu.receive(rx, n);
+  delivered += n;
+  auto pct = [](std::vector<std::uint64_t> v, double q) -> unsigned long long {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  r.note(fmt("send(): median %llu us, p99 %llu us; receive(): median %llu us, p99 %llu us; frame age at "
+             "receive median %llu us (%zu frames)",
+             pct(send_us, 0.5), pct(send_us, 0.99), pct(recv_us, 0.5), pct(recv_us, 0.99), pct(age_us, 0.5),
+             delivered));
+  r.check(delivered == 2 * kCycles && ecu.counters().rx_frames == 2 * kCycles, "every frame delivered once");
+  r.check(ecu.counters().tx_frames == kCycles, "every send accepted");
+}
+
 void case_bad_interface_names(Report& r) {
   SocketCanBus bus{g_clock};
   r.check(bus.open("vcan0_but_far_too_long", ecu_config()) == CanStatus::kNameTooLong, "long name refused");

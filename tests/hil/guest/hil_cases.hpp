@@ -24,6 +24,7 @@ void case_interface_removed_and_recreated(Report& r);
 void case_rx_queue_overflow_counted(Report& r);
 void case_enobufs_full_tx_queue(Report& r);
 void case_bad_interface_names(Report& r);
+void case_call_cost_profile(Report& r);
 // Codec / E2E level (hil_e2e_cases.cpp).
 void case_e2e_bad_crc(Report& r);
 void case_e2e_repeated_and_skipped_counters(Report& r);

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
       {"rx_queue_overflow_counted", case_rx_queue_overflow_counted},
       {"enobufs_full_tx_queue", case_enobufs_full_tx_queue},
       {"bad_interface_names", case_bad_interface_names},
+      {"call_cost_profile", case_call_cost_profile},
       {"e2e_bad_crc", case_e2e_bad_crc},
       {"e2e_repeated_skipped_counters", case_e2e_repeated_and_skipped_counters},
       {"e2e_timeout", case_e2e_timeout},
