@@ -29,9 +29,6 @@ struct Data {
   Vec3<S> p0_tool_m = Vec3<S>::Zero();
 
   // Recursive Newton-Euler, link i+1 in its own frame.
-  std::array<Vec3<S>, N> omega{};       // angular velocity [rad/s]
-  std::array<Vec3<S>, N> omega_dot{};   // angular acceleration [rad/s^2]
-  std::array<Vec3<S>, N> accel{};       // origin acceleration minus gravity [m/s^2]
   std::array<Vec3<S>, N> force{};       // f_i: exerted on link i by link i-1 [N]
   std::array<Vec3<S>, N> moment{};      // n_i: same, about frame i's origin [N m]
   VecN<S, N> tau = VecN<S, N>::Zero();  // joint forces [N m] or [N]

@@ -68,6 +68,7 @@ struct Model {
   std::array<Mat3<S>, N> inertia_com_kgm2{};   // about the COM, frame i axes
   std::array<Vec3<S>, N> first_moment_kgm{};   // mass * com
   std::array<Mat3<S>, N> inertia_origin_kgm2{};  // about frame i's origin
+  std::array<std::array<S, 6>, N> inertia_origin_sym{};  // same: xx, yy, zz, xy, xz, yz
 
   // Tool frame relative to frame N.
   Mat3<S> R_tool = Mat3<S>::Identity();
@@ -304,6 +305,8 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
     m.inertia_com_kgm2[i] = body.inertia_com_kgm2;
     m.first_moment_kgm[i] = body.mass_kg * body.com_m;
     m.inertia_origin_kgm2[i] = detail::shift_inertia(body.inertia_com_kgm2, body.mass_kg, body.com_m);
+    const Mat3<S>& Io = m.inertia_origin_kgm2[i];
+    m.inertia_origin_sym[i] = {Io(0, 0), Io(1, 1), Io(2, 2), Io(0, 1), Io(0, 2), Io(1, 2)};
     m.total_mass_kg += params.joints[i].body.mass_kg;
   }
   m.payload = pl;
