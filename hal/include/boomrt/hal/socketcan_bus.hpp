@@ -8,6 +8,8 @@
 // - ENETDOWN / ENODEV close the socket; send()/receive() reopen it with exponential
 //   backoff scheduled at absolute times from the clock, one non-blocking attempt per
 //   due time, so the caller's loop keeps its period while the link is down.
+// One thread (the control loop) owns an instance; there is no locking inside.
+// No heap: open() and the frame path use only the object and the stack.
 #include <cstddef>
 #include <cstdint>
 
