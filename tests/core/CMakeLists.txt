@@ -14,3 +14,4 @@ add_test(NAME core_archive_has_no_heap_exception_or_rtti_symbols
          COMMAND ${CMAKE_COMMAND} -DNM=${BOOMRT_NM} -DARCHIVE=$<TARGET_FILE:boomrt_core>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_symbols.cmake)
 set_tests_properties(core_archive_has_no_heap_exception_or_rtti_symbols PROPERTIES LABELS unit)
+boomrt_add_gtest(boomrt_sincos_test SOURCES sincos_test.cpp)
