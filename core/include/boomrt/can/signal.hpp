@@ -23,30 +23,31 @@ struct SignalSpec {
 
 using Payload = std::array<std::uint8_t, 8>;
 
-// The payload as one little-endian 64-bit word: Intel signals are then plain
-// shifts and masks.
-constexpr std::uint64_t load_le(const Payload& d) {
-  std::uint64_t w = 0;
-  for (unsigned i = 8; i-- > 0;) w = (w << 8) | d[i];
-  return w;
-}
-
-constexpr void store_le(Payload& d, std::uint64_t w) {
-  for (unsigned i = 0; i < 8; ++i) d[i] = static_cast<std::uint8_t>((w >> (8U * i)) & 0xFFU);
-}
-
-constexpr std::uint64_t low_mask(unsigned length) {
-  return length >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << length) - 1U;
-}
-
-// Caller guarantees start + length <= 64.
+// Intel (little-endian) bit fields, a byte at a time over the bytes the field
+// touches only. Caller guarantees 1 <= length <= 64 and start + length <= 64.
 constexpr void put_bits(Payload& d, unsigned start, unsigned length, std::uint64_t raw) {
-  const std::uint64_t mask = low_mask(length) << start;
-  store_le(d, (load_le(d) & ~mask) | ((raw << start) & mask));
+  const unsigned end = start + length;
+  for (unsigned bit = start; bit < end;) {
+    const unsigned off = bit % 8U;
+    const unsigned n = (8U - off) < (end - bit) ? (8U - off) : (end - bit);
+    const auto mask = static_cast<std::uint8_t>(((1U << n) - 1U) << off);
+    const auto val = static_cast<std::uint8_t>(((raw >> (bit - start)) << off) & mask);
+    d[bit / 8U] = static_cast<std::uint8_t>((d[bit / 8U] & static_cast<std::uint8_t>(~mask)) | val);
+    bit += n;
+  }
 }
 
 constexpr std::uint64_t get_bits(const Payload& d, unsigned start, unsigned length) {
-  return (load_le(d) >> start) & low_mask(length);
+  const unsigned end = start + length;
+  std::uint64_t raw = 0;
+  for (unsigned bit = start; bit < end;) {
+    const unsigned off = bit % 8U;
+    const unsigned n = (8U - off) < (end - bit) ? (8U - off) : (end - bit);
+    const std::uint64_t field = (static_cast<unsigned>(d[bit / 8U]) >> off) & ((1U << n) - 1U);
+    raw |= field << (bit - start);
+    bit += n;
+  }
+  return raw;
 }
 
 // Raw value of a signal, sign-extended when the signal is signed.
@@ -77,13 +78,17 @@ EncodeStatus put_physical(Payload& d, const SignalSpec& s, S value) {
     value = hi;
     st = EncodeStatus::kSaturated;
   }
-  // Rounding in double keeps 24-bit raw values exact for float inputs too.
+  // Rounding in double keeps 24-bit raw values exact for float inputs too; half
+  // away from zero, like llround, without the library call. min and max lie on the
+  // raw grid, so the clamp below only guards the bit width.
   const double scaled = (static_cast<double>(value) - s.offset) / s.factor;
-  std::int64_t raw = std::llround(scaled);
-  const std::int64_t raw_lo = std::llround((s.min - s.offset) / s.factor);
-  const std::int64_t raw_hi = std::llround((s.max - s.offset) / s.factor);
-  if (raw < raw_lo) raw = raw_lo;
-  if (raw > raw_hi) raw = raw_hi;
+  std::int64_t raw = scaled >= 0.0 ? static_cast<std::int64_t>(scaled + 0.5)
+                                   : -static_cast<std::int64_t>(-scaled + 0.5);
+  const std::int64_t bits_lo = s.is_signed ? -(std::int64_t{1} << (s.length - 1U)) : 0;
+  const std::int64_t bits_hi = s.is_signed ? (std::int64_t{1} << (s.length - 1U)) - 1
+                                           : (std::int64_t{1} << s.length) - 1;
+  if (raw < bits_lo) raw = bits_lo;
+  if (raw > bits_hi) raw = bits_hi;
   put_raw(d, s, raw);
   return st;
 }
