@@ -2,6 +2,13 @@
 // The narrow CAN interface the controller, the simulator and the tests talk to.
 // send() never blocks; receive() drains what is queued into the caller's buffer,
 // newest frame per id. Both return a status and count every failure; nothing throws.
+//
+//   std::array<can::Frame, 16> rx;           // one slot per subscribed id is enough
+//   std::size_t n = 0;
+//   if (bus.receive(rx, n) == CanStatus::kLinkDown) { /* degrade; the backend reopens */ }
+//   for (std::size_t i = 0; i < n; ++i) dispatcher.on_frame(rx[i], rx[i].timestamp_us);
+//   bus.send(command_frame);                 // kNoBuffer etc. are counted, never waited on
+//   telemetry.publish(bus.counters());
 #include <array>
 #include <cstddef>
 
