@@ -6,7 +6,7 @@
 //   std::array<can::Frame, 16> rx;           // one slot per subscribed id is enough
 //   std::size_t n = 0;
 //   if (bus.receive(rx, n) == CanStatus::kLinkDown) { /* degrade; the backend reopens */ }
-//   for (std::size_t i = 0; i < n; ++i) dispatcher.on_frame(rx[i], rx[i].timestamp_us);
+//   for (std::size_t i = 0; i < n; ++i) dispatcher.dispatch(rx[i], rx[i].timestamp_us);
 //   bus.send(command_frame);                 // kNoBuffer etc. are counted, never waited on
 //   telemetry.publish(bus.counters());
 #include <array>
