@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "boomrt/control/envelope_protection.hpp"
+#include "boomrt/control/reference_generator.hpp"
 
 namespace {
 
@@ -88,6 +89,64 @@ TEST(EnvelopeProtection, InvalidMarginRefusedAndCounted) {
   bad.limit_margin = 0.2;
   EXPECT_EQ(p.configure(bad), EnvelopeConfigError::kWarningNotAboveLimit);
   EXPECT_EQ(p.config().warning_margin, 0.30);  // previous config kept
+}
+
+// Envelope protection slowing a moving reference (time scaling), with a stand-in
+// margin that falls linearly as the turntable swings: m(q) = 0.5 - 0.4 q0 reaches the
+// limit (0.10) at q0 = 1.0. The operator asks for q0 = 1.5; the boom must slow from the
+// warning on and never cross the limit; swinging back is allowed at once.
+TEST(EnvelopeProtection, SlowsAMovingReferenceAndNeverCrossesTheLimit) {
+  auto p = make();
+  ReferenceGenerator<double, 4> ref;
+  ReferenceLimits<double, 4> lim;
+  lim.q_min.setConstant(-2.0);
+  lim.q_max.setConstant(2.0);
+  lim.qd_max.setConstant(0.3);
+  lim.qdd_max.setConstant(0.5);
+  ASSERT_EQ(ref.configure(lim), boomrt::control::ReferenceConfigError::kOk);
+  ref.reset(Vec4::Zero());
+  ASSERT_EQ(ref.command(Vec4(1.5, 0.0, 0.0, 0.0), 0.0), ReferenceStatus::kOk);
+  auto margin_at = [](const Vec4& q) { return 0.5 - 0.4 * q[0]; };
+  const double lookahead_s = 0.5, dt = 1e-3;
+  double min_margin = 1.0, first_slowed_q = -1.0;
+  EnvelopeReason last = EnvelopeReason::kClear;
+  for (int k = 0; k < 60000; ++k) {
+    const Vec4 q = ref.current().q;
+    // The operator's command is the path rate before slowing.
+    const Vec4 qd_op = ref.path_qd();
+    const auto out = p.limit_with(qd_op, margin_at(q), [&](const Vec4& qd) {
+      return margin_at(Vec4(q + lookahead_s * qd));
+    });
+    if (out.reason == EnvelopeReason::kSlowed && first_slowed_q < 0) first_slowed_q = q[0];
+    ref.step(dt, out.velocity_scale);
+    min_margin = std::fmin(min_margin, margin_at(ref.current().q));
+    last = out.reason;
+  }
+  // Never crossed the limit; stopped where the margin predicted lookahead_s ahead
+  // reaches it: m - 0.4 * lookahead_s * |qd_path| = limit, |qd_path| <= qd_max.
+  EXPECT_GT(min_margin, 0.10);
+  EXPECT_LT(min_margin, 0.10 + 0.4 * lookahead_s * 0.3 + 0.005);
+  EXPECT_LT(ref.current().q[0], 1.0);
+  EXPECT_GT(first_slowed_q, 0.0);
+  EXPECT_LT(first_slowed_q, 0.5);              // warning 0.30 is at q0 = 0.5 (earlier with the lookahead)
+  EXPECT_TRUE(last == EnvelopeReason::kSlowed || last == EnvelopeReason::kRefused);
+  EXPECT_LT(ref.current().qd.cwiseAbs().maxCoeff(), 1e-3);  // (nearly) stopped
+  EXPECT_FALSE(ref.current().arrived);         // the operator's target was not reached
+  // Swinging back raises the margin: once the replanned move has reversed (it starts
+  // from the reference's current, nearly zero, rate) it runs at full speed.
+  ASSERT_EQ(ref.command(Vec4::Zero(), 0.0), ReferenceStatus::kOk);
+  const double q_stop = ref.current().q[0];
+  EnvelopeOutput<double, 4> back;
+  for (int k = 0; k < 1000; ++k) {
+    const Vec4 q = ref.current().q;
+    back = p.limit_with(ref.path_qd(), margin_at(q), [&](const Vec4& qd) {
+      return margin_at(Vec4(q + lookahead_s * qd));
+    });
+    ref.step(dt, back.velocity_scale);
+  }
+  EXPECT_EQ(back.reason, EnvelopeReason::kIncreasingMargin);
+  EXPECT_EQ(back.velocity_scale, 1.0);
+  EXPECT_LT(ref.current().q[0], q_stop - 0.01);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // Stability envelope protection: a load-moment limiter on the commanded joint
 // velocities, as on cranes and aerial devices. The caller supplies the stability
-// margin now and the margin predicted for the commanded motion (e.g. the truck model
-// evaluated at q + qd_cmd * lookahead); thresholds warning > limit, same units.
+// margin now and the margin predicted for the commanded motion (a number, or a
+// function object: limit_with), e.g. the truck model evaluated at
+// q + qd_cmd * lookahead; thresholds warning > limit, same units.
 //
 //   margin-reducing motion = predicted margin < current margin
 //   m_eff = min(margin, predicted) for a margin-reducing motion
@@ -106,6 +107,15 @@ class EnvelopeProtection {
       case EnvelopeReason::kIncreasingMargin: break;
     }
     return out;
+  }
+
+  // Same, with the prediction from a margin function object: `predict(qd)` returns the
+  // margin expected if qd is applied (e.g. the truck model at q + qd * lookahead).
+  // Called once per tick, with the operator's command.
+  template <typename PredictMargin>
+  EnvelopeOutput<S, N> limit_with(const VecN<S, N>& qd_operator, S margin, PredictMargin&& predict) {
+    const S predicted = predict(qd_operator);
+    return limit(qd_operator, margin, predicted);
   }
 
   // The scale alone (for a position reference: advance it by scale * dt).

@@ -19,8 +19,8 @@
 //     the current move goes on (a bounded, counted refusal; once at rest a move to any
 //     in-range target is always possible).
 // step(dt) costs the same on every call (one polynomial per joint); step(dt, scale)
-// slows the motion by `scale` (envelope protection). A replan starts from the path's
-// own state: a slowed path picks up its unslowed rates again.
+// slows the motion by `scale` (envelope protection). A replan starts from the
+// reference as it moves (q and the scaled qd, qdd): a stopped reference is at rest.
 #include <cmath>
 #include <cstdint>
 
@@ -295,7 +295,7 @@ class ReferenceGenerator {
       const S D = std::fabs(target[i] - current_.q[i]);
       T_limits = std::fmax(T_limits, S(15.0 / 8.0) * D / limits_.qd_max[i]);
       T_limits = std::fmax(T_limits, std::sqrt(S(5.773502691896258) * D / limits_.qdd_max[i]));
-      at_rest = at_rest && path_qd_[i] == S(0) && path_qdd_[i] == S(0);
+      at_rest = at_rest && current_.qd[i] == S(0) && current_.qdd[i] == S(0);
     }
     // A rest-to-rest move with T_limits keeps the limits by construction; a tiny slack
     // covers rounding in the closed-form peaks.
@@ -303,7 +303,7 @@ class ReferenceGenerator {
     if (!at_rest) {
       // Time to stop at half the acceleration limit: the first candidate worth checking.
       for (int i = 0; i < N; ++i) {
-        T0 = std::fmax(T0, S(2) * std::fabs(path_qd_[i]) / limits_.qdd_max[i]);
+        T0 = std::fmax(T0, S(2) * std::fabs(current_.qd[i]) / limits_.qdd_max[i]);
       }
       T0 = std::fmax(T0, S(1e-3));
     }
@@ -314,6 +314,8 @@ class ReferenceGenerator {
       t_s_ = duration_s_ = S(0);
       for (int i = 0; i < N; ++i) poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(target[i], S(0), S(0), target[i], S(1));
       current_.arrived = true;
+      path_qd_.setZero();
+      path_qdd_.setZero();
       ++counters_.moves_planned;
       return ReferenceStatus::kOk;
     }
@@ -326,7 +328,7 @@ class ReferenceGenerator {
       growth *= S(kGrowth);
       bool ok = true;
       for (int i = 0; i < N && ok; ++i) {
-        plan[i] = Quintic<S>::to_rest(current_.q[i], path_qd_[i], path_qdd_[i], target[i], Tk);
+        plan[i] = Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], Tk);
         const QuinticExtremes<S> e = extremes(plan[i], Tk);
         const S tol = S(1e-6);
         ok = e.qd_abs_max <= limits_.qd_max[i] * (S(1) + tol) &&
@@ -345,7 +347,7 @@ class ReferenceGenerator {
     }
     for (int i = 0; i < N; ++i) {
       poly_[static_cast<unsigned>(i)] =
-          Quintic<S>::to_rest(current_.q[i], path_qd_[i], path_qdd_[i], target[i], T);
+          Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], T);
     }
     if (T > duration_s) ++counters_.duration_stretched;
     ++counters_.moves_planned;
@@ -353,6 +355,8 @@ class ReferenceGenerator {
     t_s_ = S(0);
     duration_s_ = T;
     current_.arrived = false;
+    path_qd_ = current_.qd;  // the new path starts at the reference's current rates
+    path_qdd_ = current_.qdd;
     return ReferenceStatus::kOk;
   }
 
@@ -387,6 +391,9 @@ class ReferenceGenerator {
 
   const ReferenceSample<S, N>& current() const { return current_; }
   const VecN<S, N>& target() const { return target_; }
+  // The path's rate before time scaling: the motion the operator asked for (the
+  // envelope protection predicts the margin for this).
+  const VecN<S, N>& path_qd() const { return path_qd_; }
   S duration_s() const { return duration_s_; }  // of the current move
   S elapsed_s() const { return t_s_; }
   const ReferenceCounters& counters() const { return counters_; }
@@ -397,8 +404,8 @@ class ReferenceGenerator {
   ReferenceSample<S, N> current_{};
   VecN<S, N> target_ = VecN<S, N>::Zero();
   Quintic<S> poly_[N]{};
-  VecN<S, N> path_qd_ = VecN<S, N>::Zero();   // rates along the path, unscaled: a replan
-  VecN<S, N> path_qdd_ = VecN<S, N>::Zero();  // starts from these
+  VecN<S, N> path_qd_ = VecN<S, N>::Zero();   // rates along the path, before time scaling
+  VecN<S, N> path_qdd_ = VecN<S, N>::Zero();
   S t_s_ = S(0);
   S duration_s_ = S(0);
   ReferenceCounters counters_{};
