@@ -1,0 +1,42 @@
+#include "boomrt/platform/periodic_loop.hpp"
+
+namespace boomrt::platform {
+
+const char* to_string(LoopExit exit) noexcept {
+  switch (exit) {
+    case LoopExit::kShutdownRequested: return "shutdown requested";
+    case LoopExit::kTickLimit: return "tick limit reached";
+    case LoopExit::kTickStopped: return "tick asked to stop";
+    case LoopExit::kSleepFailed: return "sleep failed";
+    case LoopExit::kInvalidConfig: return "invalid loop configuration";
+  }
+  return "?";
+}
+
+LoopExit PeriodicLoop::run(Tick& tick, const std::atomic<bool>& stop) noexcept {
+  if (config_.period_ns == 0) return LoopExit::kInvalidConfig;
+  stats_.reset(config_.period_ns);
+  schedule_.start(time_.now_ns() + config_.first_release_delay_ns);
+  for (;;) {
+    if (stop.load(std::memory_order_relaxed)) return LoopExit::kShutdownRequested;
+    if (config_.max_ticks != 0 && stats_.ticks() >= config_.max_ticks) return LoopExit::kTickLimit;
+
+    const SleepStatus slept = time_.sleep_until_ns(schedule_.release_ns());
+    if (slept == SleepStatus::kInterrupted) {
+      stats_.record_interruption();
+      continue;  // re-check the flag, then sleep to the same absolute release
+    }
+    if (slept != SleepStatus::kOk) return LoopExit::kSleepFailed;
+
+    const std::uint64_t release_ns = schedule_.release_ns();
+    const std::uint64_t wake_ns = time_.now_ns();
+    const TickStatus status = tick.tick(wake_ns / 1000, schedule_.deadline_ns() / 1000);
+    const std::uint64_t end_ns = time_.now_ns();
+    const std::uint32_t skipped = schedule_.advance(end_ns);
+    stats_.record_tick(release_ns, wake_ns, end_ns, skipped, status);
+    if (skipped > 0) tick.on_overrun(skipped, end_ns / 1000);
+    if (status == TickStatus::kStop) return LoopExit::kTickStopped;
+  }
+}
+
+}  // namespace boomrt::platform
