@@ -12,6 +12,7 @@
 
 #include "boomrt/can/e2e_receiver.hpp"
 #include "boomrt/can/message_set.hpp"
+#include "boomrt/hal/message_filters.hpp"
 #include "boomrt/hal/monotonic_clock.hpp"
 #include "boomrt/hal/socketcan_bus.hpp"
 #include "hil_cases.hpp"
@@ -39,9 +40,10 @@ Positions::Value positions_at(int cycle) {
   return v;
 }
 
+// The ECU's real receive filter: every frame the boom node sends.
 SocketCanConfig ecu_config() {
   SocketCanConfig c;
-  for (unsigned k = 0; k < Positions::kSpec.frames; ++k) c.filters.add_exact(pos_id(k), true, can::kE2eDlc);
+  hal::add_filters_for_sender<double, 5>(c.filters, kAddr, can::Sender::kBoomSensor);
   return c;
 }
 

@@ -1,0 +1,65 @@
+#include <gtest/gtest.h>
+
+#include "boomrt/hal/message_filters.hpp"
+
+namespace {
+using boomrt::can::CanAddressing;
+using boomrt::can::Frame;
+using boomrt::can::Sender;
+using boomrt::hal::CanFilterList;
+using boomrt::hal::RxClass;
+using Set = boomrt::can::MessageSet<double, 5>;
+
+TEST(MessageFilters, EcuSubscribesExactlyTheBoomNodesFrames) {
+  const CanAddressing a{};
+  CanFilterList ecu;
+  ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, a, Sender::kBoomSensor)));
+  // BoomHeartbeat (1 frame) + JointPositions (3 frames for 5 joints).
+  EXPECT_EQ(ecu.size(), 4U);
+
+  Frame f;
+  ASSERT_EQ(boomrt::can::encode<Set::BoomHeartbeat>(Set::BoomHeartbeat::Value{}, 0, a, f),
+            boomrt::can::EncodeStatus::kOk);
+  EXPECT_EQ(classify(ecu, f), RxClass::kAccept);
+  std::array<Frame, 3> pos{};
+  ASSERT_EQ(boomrt::can::encode_all<Set::Positions>(Set::Positions::Value{}, 0, a, pos),
+            boomrt::can::EncodeStatus::kOk);
+  for (const Frame& p : pos) EXPECT_EQ(classify(ecu, p), RxClass::kAccept) << std::hex << p.id;
+  // The ECU's own messages are not for it.
+  ASSERT_EQ(boomrt::can::encode<Set::Wheels>(Set::Wheels::Value{}, 0, a, f), boomrt::can::EncodeStatus::kOk);
+  EXPECT_EQ(classify(ecu, f), RxClass::kForeign);
+  Frame short_frame = pos[0];
+  short_frame.dlc = 7;
+  EXPECT_EQ(classify(ecu, short_frame), RxClass::kWrongDlc);
+}
+
+TEST(MessageFilters, FollowTheConfiguredSourceAddresses) {
+  CanAddressing moved{};
+  moved.boom_sensor_source_address = 0x91;
+  CanFilterList ecu;
+  ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, moved, Sender::kBoomSensor)));
+  Frame f;
+  ASSERT_EQ(boomrt::can::encode<Set::BoomHeartbeat>(Set::BoomHeartbeat::Value{}, 0, CanAddressing{}, f),
+            boomrt::can::EncodeStatus::kOk);
+  EXPECT_EQ(classify(ecu, f), RxClass::kForeign);  // the old address is someone else now
+  ASSERT_EQ(boomrt::can::encode<Set::BoomHeartbeat>(Set::BoomHeartbeat::Value{}, 0, moved, f),
+            boomrt::can::EncodeStatus::kOk);
+  EXPECT_EQ(classify(ecu, f), RxClass::kAccept);
+}
+
+TEST(MessageFilters, SensorSideSeesEveryEcuMessage) {
+  CanFilterList boom;
+  ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(boom, CanAddressing{}, Sender::kEcu)));
+  // EcuHeartbeat, ControllerStatus, JointCommands (3), WheelLoads, CgWrench (2), Stability.
+  EXPECT_EQ(boom.size(), 9U);
+}
+
+TEST(MessageFilters, ReportsWhenTheListIsFull) {
+  CanFilterList almost_full;
+  for (std::size_t i = 0; i + 2 < CanFilterList::kMaxFilters; ++i) {
+    ASSERT_TRUE(almost_full.add_exact(static_cast<std::uint32_t>(0x100 + i), false, 8));
+  }
+  EXPECT_FALSE((boomrt::hal::add_filters_for_sender<double, 5>(almost_full, CanAddressing{}, Sender::kEcu)));
+  EXPECT_EQ(almost_full.size(), CanFilterList::kMaxFilters);
+}
+}  // namespace
