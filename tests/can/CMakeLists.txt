@@ -14,3 +14,17 @@ boomrt_add_gtest(test_can_codec
   SOURCES test_codec.cpp)
 boomrt_add_gtest(test_can_dispatcher
   SOURCES test_dispatcher.cpp)
+
+# Cross-check with a third-party DBC decoder: frames from the C++ encoder decoded by
+# canmatrix (Debian python3-canmatrix, scripts/deps/can.txt). Debian's own python3
+# is used because canmatrix is a Debian package; skipped (77) where it is missing.
+add_executable(can_dump_frames dump_frames.cpp)
+target_link_libraries(can_dump_frames PRIVATE boomrt_dbc_test_support)
+boomrt_strict(can_dump_frames)
+find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(BOOMRT_DEBIAN_PYTHON3)
+  set(dump ${CMAKE_CURRENT_BINARY_DIR}/codec_frames.txt)
+  add_test(NAME can_dbc_canmatrix_crosscheck
+    COMMAND sh -c "'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")
+  set_tests_properties(can_dbc_canmatrix_crosscheck PROPERTIES LABELS "unit;crosscheck" SKIP_RETURN_CODE 77)
+endif()
