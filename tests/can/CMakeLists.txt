@@ -21,10 +21,17 @@ boomrt_add_gtest(test_can_dispatcher
 add_executable(can_dump_frames dump_frames.cpp)
 target_link_libraries(can_dump_frames PRIVATE boomrt_dbc_test_support)
 boomrt_strict(can_dump_frames)
+# sh -c tests run target binaries themselves: in a cross build, through the emulator.
+set(run_target "")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  foreach(arg IN LISTS CMAKE_CROSSCOMPILING_EMULATOR)
+    string(APPEND run_target "'${arg}' ")
+  endforeach()
+endif()
 find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(BOOMRT_DEBIAN_PYTHON3)
   set(dump ${CMAKE_CURRENT_BINARY_DIR}/codec_frames.txt)
   add_test(NAME can_dbc_canmatrix_crosscheck
-    COMMAND sh -c "'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")
+    COMMAND sh -c "${run_target}'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")
   set_tests_properties(can_dbc_canmatrix_crosscheck PROPERTIES LABELS "unit;crosscheck" SKIP_RETURN_CODE 77)
 endif()

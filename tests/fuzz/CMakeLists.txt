@@ -44,7 +44,14 @@ add_executable(fuzz_can_replay fuzz_can_rx.cpp replay_main.cpp)
 target_link_libraries(fuzz_can_replay PRIVATE boomrt::core)
 boomrt_strict(fuzz_can_replay)
 
+# sh -c tests run target binaries themselves: in a cross build, through the emulator.
+set(run_target "")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  foreach(arg IN LISTS CMAKE_CROSSCOMPILING_EMULATOR)
+    string(APPEND run_target "'${arg}' ")
+  endforeach()
+endif()
 set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seed_corpus)
 add_test(NAME fuzz_can_seed_replay
-  COMMAND sh -c "mkdir -p '${seed_dir}' && '$<TARGET_FILE:make_seed_corpus>' '${seed_dir}' && '$<TARGET_FILE:fuzz_can_replay>' '${seed_dir}'/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/*")
+  COMMAND sh -c "mkdir -p '${seed_dir}' && ${run_target}'$<TARGET_FILE:make_seed_corpus>' '${seed_dir}' && ${run_target}'$<TARGET_FILE:fuzz_can_replay>' '${seed_dir}'/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/*")
 set_tests_properties(fuzz_can_seed_replay PROPERTIES LABELS "unit;fuzz")
