@@ -2,6 +2,8 @@
 // unknown traffic, per-message timeouts, and no heap over 100,000 decodes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "alloc_counter.hpp"
 #include "boomrt/can/rx_dispatcher.hpp"
 
@@ -231,6 +233,37 @@ TEST_F(Dispatcher, HundredThousandDecodesAllocateNothing) {
   EXPECT_EQ(rx.counters().routed, 6U * (100000 / 6));
   EXPECT_EQ(rx.joint_positions().receiver(2).counters().ok, 100000U / 6);
   EXPECT_NEAR(rx.joint_positions().value().position_rad_or_m[0], 1e-6 * ((100000 / 6 - 1) % 1000), 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(MessageTx, CountersAdvancePerSampleAndNotOnRefusal) {
+  using namespace boomrt::can;
+  MessageTx<Set::Positions> tx;
+  RxDispatcher<double, 5> rx;
+  rx.configure(CanAddressing{}, RxConfig{}, 0);
+  std::array<Frame, 3> frames;
+  auto p = positions(0.2);
+  std::uint64_t now_us = 0;
+  for (int i = 0; i < 40; ++i) {
+    if (i == 20) {
+      auto bad = p;
+      bad.position_rad_or_m[1] = std::nan("");
+      EXPECT_EQ(tx.encode(bad, CanAddressing{}, frames), EncodeStatus::kRefusedNaN);
+    }
+    ASSERT_EQ(tx.encode(p, CanAddressing{}, frames), EncodeStatus::kOk);
+    for (const Frame& f : frames) {
+      EXPECT_EQ(alive_counter(f), i % 15);
+      const DispatchResult r = rx.dispatch(f, now_us += 100);
+      EXPECT_EQ(r.e2e, E2EStatus::kOk) << i;
+    }
+  }
+  EXPECT_EQ(tx.counters().encoded, 40U);
+  EXPECT_EQ(tx.counters().encode_refused_nan, 1U);
+  EXPECT_EQ(rx.joint_positions().receiver(0).counters().ok_some_lost, 0U) << "a refusal is not a gap";
+  EXPECT_EQ(rx.joint_positions().assembler().counters().complete, 40U);
 }
 
 }  // namespace

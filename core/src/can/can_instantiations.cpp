@@ -15,7 +15,8 @@ namespace boomrt::can {
   template DecodeStatus decode<M>(const Frame&, const CanAddressing&, M::Value&, FrameInfo&);    \
   template DecodeStatus decode<M>(const Frame&, const CanAddressing&, M::Value&, FrameInfo&,     \
                                   CodecCounters&);                                               \
-  template class MessageSlot<M>;
+  template class MessageSlot<M>;                                                                 \
+  template class MessageTx<M>;
 
 using JointPositionsD4 = JointPositionsMessage<double, 4>;
 using JointPositionsD5 = JointPositionsMessage<double, 5>;

@@ -6,6 +6,7 @@
 
 #include "boomrt/can/message_set.hpp"
 #include "boomrt/can/message_slot.hpp"
+#include "boomrt/can/message_tx.hpp"
 
 namespace boomrt::can {
 
