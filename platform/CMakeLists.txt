@@ -7,3 +7,20 @@ add_library(boomrt::platform ALIAS boomrt_platform)
 target_include_directories(boomrt_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(boomrt_platform PUBLIC boomrt::hal boomrt::config Threads::Threads)
 boomrt_strict(boomrt_platform)
+
+# boomrt-loopbench: the loop's timing beside cyclictest. Its pieces (options,
+# cyclictest runner, synthetic tick) are a library so that tests reach them; the
+# allocation hook goes only into the executable.
+add_library(boomrt_loopbench_support STATIC
+  loopbench/loopbench_options.cpp
+  loopbench/cyclictest_runner.cpp
+  loopbench/synthetic_tick.cpp)
+target_include_directories(boomrt_loopbench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loopbench)
+target_link_libraries(boomrt_loopbench_support PUBLIC boomrt_platform)
+target_compile_definitions(boomrt_loopbench_support PRIVATE
+  BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
+boomrt_strict(boomrt_loopbench_support)
+
+add_executable(boomrt-loopbench loopbench/loopbench_main.cpp loopbench/allocation_hook.cpp)
+target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
+boomrt_strict(boomrt-loopbench)

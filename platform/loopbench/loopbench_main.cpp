@@ -1,0 +1,201 @@
+// boomrt-loopbench: the loop's timing beside the OS's floor. cyclictest runs first
+// with the loop's period, duration and scheduling; then the real PeriodicLoop runs
+// the tick for the same time. Both are reported side by side with the ratio of the
+// p99 wake-up latencies (on a shared VM only that ratio means anything).
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "allocation_hook.hpp"
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/platform/monotonic_time_source.hpp"
+#include "boomrt/platform/periodic_loop.hpp"
+#include "boomrt/platform/realtime_setup.hpp"
+#include "boomrt/platform/shutdown_signal.hpp"
+#include "boomrt/platform/stats_report.hpp"
+#include "cyclictest_runner.hpp"
+#include "loopbench_options.hpp"
+#include "synthetic_tick.hpp"
+
+namespace {
+
+using namespace boomrt;
+using loopbench::CyclictestResult;
+
+constexpr int kExitUsage = 2;
+
+void print_row(const char* name, const platform::DistributionSummary& s) {
+  std::printf("  %-22s %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f\n", name, s.min_us, s.mean_us, s.p50_us, s.p99_us,
+              s.p999_us, s.max_us);
+}
+
+double p99_ratio(const platform::LoopStatsSnapshot& loop, const CyclictestResult& ct) {
+  if (!ct.ran || !(ct.latency.p99_us > 0)) return NAN;
+  return loop.wake_latency.p99_us / ct.latency.p99_us;
+}
+
+void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeReport& rt,
+                 const platform::LoopStatsSnapshot& s, const CyclictestResult& ct, std::size_t allocations,
+                 const loopbench::SyntheticTickCounters& tc) {
+  std::printf("boomrt-loopbench: %.0f Hz for %.1f s, %s\n", o.rate_hz, o.seconds, o.rt ? "--rt" : "no --rt");
+  std::printf("  scheduling: ");
+  platform::print_realtime_report(stdout, rt);
+  if (ct.ran) {
+    std::printf("  cyclictest: %s\n", ct.command.c_str());
+  } else {
+    std::printf("  cyclictest: not run (%s)\n", ct.error.c_str());
+  }
+  std::printf("  %-22s %9s %9s %9s %9s %9s %9s   [us]\n", "", "min", "mean", "p50", "p99", "p99.9", "max");
+  if (ct.ran) print_row("cyclictest latency", ct.latency);
+  print_row("boomrt wake latency", s.wake_latency);
+  print_row("boomrt compute", s.compute);
+  const double ratio = p99_ratio(s, ct);
+  if (std::isfinite(ratio)) {
+    std::printf("  p99 wake latency, boomrt / cyclictest: %.2f\n", ratio);
+  }
+  std::printf("  ticks %llu, overruns %llu (in %llu ticks), degraded ticks %llu, allocations %zu\n",
+              static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
+              static_cast<unsigned long long>(s.overrun_ticks), static_cast<unsigned long long>(s.ticks_degraded),
+              allocations);
+  std::printf("  CAN round trip: %llu samples decoded, %llu missing, %llu position and %llu wrench mismatches\n",
+              static_cast<unsigned long long>(tc.samples_decoded), static_cast<unsigned long long>(tc.samples_missing),
+              static_cast<unsigned long long>(tc.position_mismatches),
+              static_cast<unsigned long long>(tc.wrench_mismatches));
+  std::printf("  percentiles: boomrt from bins %.2f %% wide, cyclictest from 1 us bins%s\n",
+              100.0 * s.histogram_resolution,
+              ct.ran && ct.overflows > 0 ? " (some above its histogram: read as max)" : "");
+}
+
+void print_json(const loopbench::LoopbenchOptions& o, const platform::RealtimeReport& rt,
+                const platform::LoopStatsSnapshot& s, const CyclictestResult& ct, std::size_t allocations,
+                const loopbench::SyntheticTickCounters& tc) {
+  std::printf("{\"rate_hz\": %.3f, \"seconds\": %.3f, \"rt\": %s, ", o.rate_hz, o.seconds, o.rt ? "true" : "false");
+  std::printf("\"sched_fifo\": %s, \"memory_locked\": %s, ", rt.sched_fifo ? "true" : "false",
+              rt.memory_locked ? "true" : "false");
+  std::printf("\"ticks\": %llu, \"overruns\": %llu, \"overrun_ticks\": %llu, \"degraded_ticks\": %llu, ",
+              static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
+              static_cast<unsigned long long>(s.overrun_ticks), static_cast<unsigned long long>(s.ticks_degraded));
+  std::printf("\"allocations\": %zu, ", allocations);
+  std::printf("\"can_samples_decoded\": %llu, \"can_mismatches\": %llu, ",
+              static_cast<unsigned long long>(tc.samples_decoded),
+              static_cast<unsigned long long>(tc.position_mismatches + tc.wrench_mismatches));
+  std::printf("\"histogram_resolution\": %.5f, ", s.histogram_resolution);
+  std::printf("\"compute_us\": ");
+  platform::write_summary_json(stdout, s.compute);
+  std::printf(", \"wake_latency_us\": ");
+  platform::write_summary_json(stdout, s.wake_latency);
+  std::printf(", \"cyclictest\": ");
+  if (ct.ran) {
+    std::printf("{\"min\": %.3f, \"mean\": %.3f, \"p50\": %.3f, \"p99\": %.3f, \"p999\": %.3f, \"max\": %.3f, "
+                "\"samples\": %llu, \"overflows\": %llu}",
+                ct.latency.min_us, ct.latency.mean_us, ct.latency.p50_us, ct.latency.p99_us, ct.latency.p999_us,
+                ct.latency.max_us, static_cast<unsigned long long>(ct.samples),
+                static_cast<unsigned long long>(ct.overflows));
+  } else {
+    std::printf("null");
+  }
+  const double ratio = p99_ratio(s, ct);
+  if (std::isfinite(ratio)) {
+    std::printf(", \"p99_wake_ratio\": %.4f", ratio);
+  } else {
+    std::printf(", \"p99_wake_ratio\": null");
+  }
+  std::printf("}\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  loopbench::LoopbenchOptions opt;
+  std::string error;
+  switch (loopbench::parse_loopbench_args(argc, argv, opt, error)) {
+    case loopbench::ParseOutcome::kHelp: std::fputs(loopbench::loopbench_usage(), stdout); return 0;
+    case loopbench::ParseOutcome::kError:
+      std::fprintf(stderr, "boomrt-loopbench: %s\n%s", error.c_str(), loopbench::loopbench_usage());
+      return kExitUsage;
+    case loopbench::ParseOutcome::kRun: break;
+  }
+
+  int joints = 0;
+  config::ConfigError cerr;
+  if (!config::read_joint_count(opt.config_path, joints, cerr)) {
+    std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
+    return config::kConfigExitCode;
+  }
+  if (joints != loopbench::SyntheticTick::kJoints) {
+    std::fprintf(stderr, "boomrt-loopbench: %s: %d joints; this tick is built for %d\n", opt.config_path.c_str(),
+                 joints, loopbench::SyntheticTick::kJoints);
+    return config::kConfigExitCode;
+  }
+  config::MachineConfig<5> machine;
+  if (!config::load_machine<5>(opt.config_path, machine, cerr)) {
+    std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
+    return config::kConfigExitCode;
+  }
+
+  const std::uint64_t period_ns = static_cast<std::uint64_t>(std::llround(1e9 / opt.rate_hz));
+  const std::uint64_t ticks = static_cast<std::uint64_t>(std::llround(opt.seconds * opt.rate_hz));
+  auto tick = std::make_unique<loopbench::SyntheticTick>();  // 100+ KiB: off the stack
+  if (!tick->init(machine, static_cast<double>(period_ns) * 1e-9, error)) {
+    std::fprintf(stderr, "boomrt-loopbench: %s\n", error.c_str());
+    return 1;
+  }
+
+  if (!platform::install_shutdown_handlers()) {
+    std::perror("boomrt-loopbench: sigaction");
+    return 1;
+  }
+
+  // The OS's floor first, with the same period, duration and scheduling.
+  CyclictestResult ct;
+  if (opt.run_cyclictest) {
+    loopbench::CyclictestSettings cs;
+    cs.interval_us = (period_ns + 500) / 1000;
+    cs.loops = ticks;
+    cs.histogram_max_us = std::max<std::uint64_t>(10000, 20 * cs.interval_us);
+    cs.rt = opt.rt;
+    cs.priority = opt.priority;
+    cs.cpu = opt.cpu;
+    ct = loopbench::run_cyclictest(cs);
+  } else {
+    ct.error = "--no-cyclictest";
+  }
+
+  platform::RealtimeConfig rc;
+  rc.sched_fifo = opt.rt;
+  rc.lock_memory = opt.rt;
+  rc.priority = opt.priority;
+  rc.cpu = opt.cpu;
+  const platform::RealtimeReport rt = platform::setup_realtime(rc);
+
+  platform::MonotonicTimeSource time;
+  platform::LoopConfig lc;
+  lc.period_ns = period_ns;
+  lc.max_ticks = ticks;
+  lc.first_release_delay_ns = period_ns;
+  platform::PeriodicLoop loop(time, lc);
+
+  const std::size_t allocations_before = loopbench::allocation_count();
+  const platform::LoopExit exit = loop.run(*tick, platform::shutdown_flag());
+  const std::size_t allocations = loopbench::allocation_count() - allocations_before;
+  platform::release_cpu_dma_latency();
+
+  const platform::LoopStatsSnapshot stats = loop.statistics().snapshot();
+  if (opt.json) {
+    print_json(opt, rt, stats, ct, allocations, tick->counters());
+  } else {
+    print_table(opt, rt, stats, ct, allocations, tick->counters());
+  }
+  if (exit == platform::LoopExit::kSleepFailed) {
+    std::fprintf(stderr, "boomrt-loopbench: clock_nanosleep failed (errno %d)\n", time.last_errno());
+    return 1;
+  }
+  if (exit == platform::LoopExit::kShutdownRequested) {
+    std::fprintf(stderr, "boomrt-loopbench: stopped by signal %d after %llu ticks\n",
+                 platform::shutdown_signal_number(), static_cast<unsigned long long>(stats.ticks));
+  }
+  // A checksum nobody reads would let the compiler drop the dynamics.
+  return std::isfinite(tick->checksum()) ? 0 : 1;
+}

@@ -1,0 +1,120 @@
+#include "loopbench_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#ifndef BOOMRT_DEFAULT_CONFIG
+#define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
+#endif
+
+namespace boomrt::loopbench {
+
+bool parse_double(const char* text, double& out) {
+  if (text == nullptr || *text == '\0') return false;
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (errno != 0 || end == text || *end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parse_int(const char* text, long min, long max, int& out) {
+  if (text == nullptr || *text == '\0') return false;
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (errno != 0 || end == text || *end != '\0' || v < min || v > max) return false;
+  out = static_cast<int>(v);
+  return true;
+}
+
+const char* loopbench_usage() {
+  return "usage: boomrt-loopbench --seconds S [--rate HZ] [--rt] [--priority P] [--cpu N]\n"
+         "                        [--config FILE] [--no-cyclictest] [--json]\n"
+         "  Runs the 1 kHz loop with the synthetic tick (RNE, wrenches, mass matrix, CAN\n"
+         "  round trip over the in-process bus) for S seconds, right after cyclictest with\n"
+         "  the same period and duration, and prints both side by side.\n"
+         "  --seconds S      run time of each of the two runs, 0 < S <= 86400\n"
+         "  --rate HZ        loop rate, 1..100000 (default 1000)\n"
+         "  --rt             SCHED_FIFO (priority P, default 80) and mlockall for both\n"
+         "  --cpu N          pin the loop and cyclictest to CPU N\n"
+         "  --config FILE    machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
+         "  --no-cyclictest  skip the cyclictest run (\"cyclictest\": null)\n"
+         "  --json           one JSON object on stdout instead of the table\n";
+}
+
+ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error) {
+  out = LoopbenchOptions{};
+  out.config_path = BOOMRT_DEFAULT_CONFIG;
+  bool have_seconds = false;
+  for (int i = 1; i < argc; ++i) {
+    const char* arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    auto value_of = [&](const char* name) -> const char* {
+      if (!has_value) {
+        error = std::string(name) + " needs a value";
+        return nullptr;
+      }
+      return argv[++i];
+    };
+    if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) return ParseOutcome::kHelp;
+    if (std::strcmp(arg, "--rt") == 0) {
+      out.rt = true;
+    } else if (std::strcmp(arg, "--json") == 0) {
+      out.json = true;
+    } else if (std::strcmp(arg, "--no-cyclictest") == 0) {
+      out.run_cyclictest = false;
+    } else if (std::strcmp(arg, "--seconds") == 0) {
+      const char* v = value_of("--seconds");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_double(v, out.seconds) || !(out.seconds > 0) || out.seconds > 86400) {
+        error = std::string("--seconds: '") + v + "' is not a number of seconds in (0, 86400]";
+        return ParseOutcome::kError;
+      }
+      have_seconds = true;
+    } else if (std::strcmp(arg, "--rate") == 0) {
+      const char* v = value_of("--rate");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_double(v, out.rate_hz) || out.rate_hz < 1 || out.rate_hz > 100000) {
+        error = std::string("--rate: '") + v + "' is not a rate in Hz in [1, 100000]";
+        return ParseOutcome::kError;
+      }
+    } else if (std::strcmp(arg, "--priority") == 0) {
+      const char* v = value_of("--priority");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_int(v, 1, 99, out.priority)) {
+        error = std::string("--priority: '") + v + "' is not a SCHED_FIFO priority in 1..99";
+        return ParseOutcome::kError;
+      }
+    } else if (std::strcmp(arg, "--cpu") == 0) {
+      const char* v = value_of("--cpu");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_int(v, 0, 1023, out.cpu)) {
+        error = std::string("--cpu: '") + v + "' is not a CPU number in 0..1023";
+        return ParseOutcome::kError;
+      }
+    } else if (std::strcmp(arg, "--config") == 0) {
+      const char* v = value_of("--config");
+      if (v == nullptr) return ParseOutcome::kError;
+      out.config_path = v;
+    } else {
+      error = std::string("unknown argument '") + arg + "'";
+      return ParseOutcome::kError;
+    }
+  }
+  if (!have_seconds) {
+    error = "--seconds S is required";
+    return ParseOutcome::kError;
+  }
+  const double ticks = out.seconds * out.rate_hz;
+  if (ticks < 1) {
+    error = "--seconds x --rate gives less than one tick";
+    return ParseOutcome::kError;
+  }
+  return ParseOutcome::kRun;
+}
+
+}  // namespace boomrt::loopbench

@@ -1,0 +1,28 @@
+#pragma once
+// Command line of boomrt-loopbench. Every value is checked; a bad one is an error
+// with a message (the tool exits 2), never a silent default.
+#include <string>
+
+namespace boomrt::loopbench {
+
+struct LoopbenchOptions {
+  double seconds = 0;        // required, (0, 86400]
+  double rate_hz = 1000;     // [1, 100000]
+  bool rt = false;           // SCHED_FIFO + mlockall for the loop, -p/-m for cyclictest
+  bool json = false;
+  int priority = 80;         // SCHED_FIFO 1..99 with --rt
+  int cpu = -1;              // pin the loop and cyclictest to this CPU
+  bool run_cyclictest = true;
+  std::string config_path;   // the machine file (default: the source tree's config/f450_boom.toml)
+};
+
+enum class ParseOutcome { kRun, kHelp, kError };
+
+ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error);
+const char* loopbench_usage();
+
+// Strict number parsing shared by the tools: the whole text must be a finite number.
+bool parse_double(const char* text, double& out);
+bool parse_int(const char* text, long min, long max, int& out);
+
+}  // namespace boomrt::loopbench
