@@ -24,3 +24,10 @@ boomrt_strict(boomrt_loopbench_support)
 add_executable(boomrt-loopbench loopbench/loopbench_main.cpp loopbench/allocation_hook.cpp)
 target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
 boomrt_strict(boomrt-loopbench)
+
+# boomrt-ecu: the ECU executable (platform + hal + core; no simulation code).
+add_executable(boomrt-ecu ecu/ecu_main.cpp ecu/ecu_tick.cpp)
+target_include_directories(boomrt-ecu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ecu)
+target_link_libraries(boomrt-ecu PRIVATE boomrt_platform)
+target_compile_definitions(boomrt-ecu PRIVATE BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
+boomrt_strict(boomrt-ecu)

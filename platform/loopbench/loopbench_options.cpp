@@ -1,9 +1,8 @@
 #include "loopbench_options.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
+
+#include "boomrt/platform/parse_number.hpp"
 
 #ifndef BOOMRT_DEFAULT_CONFIG
 #define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
@@ -11,25 +10,8 @@
 
 namespace boomrt::loopbench {
 
-bool parse_double(const char* text, double& out) {
-  if (text == nullptr || *text == '\0') return false;
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (errno != 0 || end == text || *end != '\0' || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
-bool parse_int(const char* text, long min, long max, int& out) {
-  if (text == nullptr || *text == '\0') return false;
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (errno != 0 || end == text || *end != '\0' || v < min || v > max) return false;
-  out = static_cast<int>(v);
-  return true;
-}
+using platform::parse_double;
+using platform::parse_int;
 
 const char* loopbench_usage() {
   return "usage: boomrt-loopbench --seconds S [--rate HZ] [--rt] [--priority P] [--cpu N]\n"

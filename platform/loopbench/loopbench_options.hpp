@@ -21,8 +21,4 @@ enum class ParseOutcome { kRun, kHelp, kError };
 ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error);
 const char* loopbench_usage();
 
-// Strict number parsing shared by the tools: the whole text must be a finite number.
-bool parse_double(const char* text, double& out);
-bool parse_int(const char* text, long min, long max, int& out);
-
 }  // namespace boomrt::loopbench

@@ -1,0 +1,187 @@
+// boomrt-ecu: the ECU executable. Loads the machine file, sets up real-time
+// scheduling, opens the SocketCAN interface, and runs the absolute-deadline loop
+// with the ECU tick until SIGINT/SIGTERM (or --seconds). No simulation code.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/hal/monotonic_clock.hpp"
+#include "boomrt/hal/socketcan_bus.hpp"
+#include "boomrt/platform/monotonic_time_source.hpp"
+#include "boomrt/platform/parse_number.hpp"
+#include "boomrt/platform/periodic_loop.hpp"
+#include "boomrt/platform/realtime_setup.hpp"
+#include "boomrt/platform/shutdown_signal.hpp"
+#include "boomrt/platform/stats_report.hpp"
+#include "ecu_tick.hpp"
+
+#ifndef BOOMRT_DEFAULT_CONFIG
+#define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
+#endif
+
+namespace {
+
+using namespace boomrt;
+
+constexpr int kExitUsage = 2;
+constexpr int kExitCan = 3;
+
+const char* usage() {
+  return "usage: boomrt-ecu --can IFNAME [--config FILE] [--rate HZ] [--priority P] [--cpu N]\n"
+         "                  [--no-rt] [--seconds S]\n"
+         "  --can IFNAME   SocketCAN interface (e.g. can0, vcan0)\n"
+         "  --config FILE  machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
+         "  --rate HZ      control rate, 1..10000 (default 1000)\n"
+         "  --priority P   SCHED_FIFO priority 1..99 (default 80)\n"
+         "  --cpu N        pin the loop to CPU N\n"
+         "  --no-rt        no SCHED_FIFO / mlockall (development machines)\n"
+         "  --seconds S    stop after S seconds (default: run until SIGINT/SIGTERM)\n"
+         "exit: 0 stopped cleanly, 1 runtime failure, 2 bad arguments or config, 3 CAN unavailable\n";
+}
+
+struct EcuOptions {
+  std::string can_interface;
+  std::string config_path = BOOMRT_DEFAULT_CONFIG;
+  double rate_hz = 1000;
+  int priority = 80;
+  int cpu = -1;
+  bool rt = true;
+  double seconds = 0;
+};
+
+// 1 run, 0 help, -1 error (message printed).
+int parse(int argc, char** argv, EcuOptions& o) {
+  auto fail = [](const std::string& msg) {
+    std::fprintf(stderr, "boomrt-ecu: %s\n%s", msg.c_str(), usage());
+    return -1;
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    auto need = [&]() { return v != nullptr; };
+    if (a == "--help" || a == "-h") {
+      std::fputs(usage(), stdout);
+      return 0;
+    } else if (a == "--no-rt") {
+      o.rt = false;
+    } else if (a == "--can") {
+      if (!need()) return fail("--can needs an interface name");
+      o.can_interface = argv[++i];
+    } else if (a == "--config") {
+      if (!need()) return fail("--config needs a file");
+      o.config_path = argv[++i];
+    } else if (a == "--rate") {
+      if (!need() || !platform::parse_double(v, o.rate_hz) || o.rate_hz < 1 || o.rate_hz > 10000) {
+        return fail("--rate needs a rate in Hz in [1, 10000]");
+      }
+      ++i;
+    } else if (a == "--priority") {
+      if (!need() || !platform::parse_int(v, 1, 99, o.priority)) return fail("--priority needs 1..99");
+      ++i;
+    } else if (a == "--cpu") {
+      if (!need() || !platform::parse_int(v, 0, 1023, o.cpu)) return fail("--cpu needs a CPU number 0..1023");
+      ++i;
+    } else if (a == "--seconds") {
+      if (!need() || !platform::parse_double(v, o.seconds) || !(o.seconds > 0) || o.seconds > 1e7) {
+        return fail("--seconds needs a duration in (0, 1e7] s");
+      }
+      ++i;
+    } else {
+      return fail("unknown argument '" + a + "'");
+    }
+  }
+  if (o.can_interface.empty()) return fail("--can IFNAME is required");
+  return 1;
+}
+
+hal::CanFilterList ecu_filters(const can::CanAddressing& a) {
+  hal::CanFilterList list;
+  for (unsigned k = 0; k < ecu::Set::Positions::kSpec.frames; ++k) {
+    hal::CanIdFilter f;
+    f.id = can::frame_id(ecu::Set::Positions::kSpec, a, k);
+    list.add(f);
+  }
+  hal::CanIdFilter hb;
+  hb.id = can::frame_id(ecu::Set::BoomHeartbeat::kSpec, a, 0);
+  list.add(hb);
+  return list;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  EcuOptions opt;
+  const int p = parse(argc, argv, opt);
+  if (p <= 0) return p == 0 ? 0 : kExitUsage;
+
+  // Configuration: a 5-joint boom (the compiled joint count).
+  int joints = 0;
+  config::ConfigError err;
+  if (!config::read_joint_count(opt.config_path, joints, err)) {
+    std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
+    return config::kConfigExitCode;
+  }
+  if (joints != ecu::kJoints) {
+    std::fprintf(stderr, "boomrt-ecu: %s: %d joints; this ECU build is for %d\n", opt.config_path.c_str(), joints,
+                 ecu::kJoints);
+    return config::kConfigExitCode;
+  }
+  auto machine = std::make_unique<config::MachineConfig<ecu::kJoints>>();
+  auto executive = std::make_unique<ecu::EcuExecutive>();
+  if (!config::load_machine<ecu::kJoints>(opt.config_path, *machine, err) ||
+      !config::build_model_from(*machine, executive->model, err)) {
+    std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
+    return config::kConfigExitCode;
+  }
+
+  // CAN: all set-up before the loop; a missing interface is fatal, a down one is not.
+  hal::MonotonicClock clock;
+  auto bus = std::make_unique<hal::SocketCanBus>(clock);
+  hal::SocketCanConfig can_cfg;
+  const can::CanAddressing addressing{};
+  can_cfg.filters = ecu_filters(addressing);
+  const hal::CanStatus open = bus->open(opt.can_interface.c_str(), can_cfg);
+  if (open == hal::CanStatus::kLinkDown) {
+    std::fprintf(stderr, "boomrt-ecu: %s is down; the loop runs and the bus reopens when it comes up\n",
+                 opt.can_interface.c_str());
+  } else if (open != hal::CanStatus::kOk) {
+    std::fprintf(stderr, "boomrt-ecu: cannot open CAN interface '%s': %s%s%s\n", opt.can_interface.c_str(),
+                 hal::to_string(open), bus->last_errno() != 0 ? ": " : "",
+                 bus->last_errno() != 0 ? std::strerror(bus->last_errno()) : "");
+    return kExitCan;
+  }
+
+  if (!platform::install_shutdown_handlers()) {
+    std::perror("boomrt-ecu: sigaction");
+    return 1;
+  }
+  platform::RealtimeConfig rc;
+  rc.sched_fifo = opt.rt;
+  rc.lock_memory = opt.rt;
+  rc.priority = opt.priority;
+  rc.cpu = opt.cpu;
+  const platform::RealtimeReport rt = platform::setup_realtime(rc);
+  std::fprintf(stderr, "boomrt-ecu: %s at %.0f Hz, ", opt.can_interface.c_str(), opt.rate_hz);
+  platform::print_realtime_report(stderr, rt);
+
+  auto tick = std::make_unique<ecu::EcuTick>(*bus, *executive, addressing, clock.now_us());
+  platform::MonotonicTimeSource time;
+  platform::LoopConfig lc;
+  lc.period_ns = static_cast<std::uint64_t>(std::llround(1e9 / opt.rate_hz));
+  lc.first_release_delay_ns = lc.period_ns;
+  lc.max_ticks = opt.seconds > 0 ? static_cast<std::uint64_t>(std::llround(opt.seconds * opt.rate_hz)) : 0;
+  platform::PeriodicLoop loop(time, lc);
+  const platform::LoopExit exit = loop.run(*tick, platform::shutdown_flag());
+  platform::release_cpu_dma_latency();
+
+  std::fprintf(stderr, "boomrt-ecu: loop ended: %s\n", platform::to_string(exit));
+  platform::print_loop_report(stderr, loop.statistics().snapshot());
+  const ecu::EcuTickCounters& c = tick->counters();
+  std::fprintf(stderr, "  can: %llu frames received, %llu receive errors, %llu send errors, %llu stale periods\n",
+               static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.receive_errors),
+               static_cast<unsigned long long>(c.send_errors), static_cast<unsigned long long>(c.stale_periods));
+  return exit == platform::LoopExit::kSleepFailed ? 1 : 0;
+}
