@@ -61,6 +61,10 @@ struct Model {
   std::array<Vec3<S>, N> axis_parent{};   // prismatic: R_fixed * axis, in frame i-1
   std::array<S, N> q_min{};
   std::array<S, N> q_max{};
+  // Shapes RNE exploits (exact zeros in the parameters): frame i's origin on x_{i-1}
+  // for every q, and a body whose centre of mass is on x_i with a diagonal inertia.
+  std::array<bool, N> axial_offset{};
+  std::array<bool, N> axial_body{};
 
   // Bodies, the payload merged into the last one.
   std::array<S, N> mass_kg{};
@@ -307,6 +311,11 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
     m.inertia_origin_kgm2[i] = detail::shift_inertia(body.inertia_com_kgm2, body.mass_kg, body.com_m);
     const Mat3<S>& Io = m.inertia_origin_kgm2[i];
     m.inertia_origin_sym[i] = {Io(0, 0), Io(1, 1), Io(2, 2), Io(0, 1), Io(0, 2), Io(1, 2)};
+    m.axial_body[i] = m.first_moment_kgm[i].y() == S(0) && m.first_moment_kgm[i].z() == S(0) &&
+                      Io(0, 1) == S(0) && Io(0, 2) == S(0) && Io(1, 2) == S(0);
+    m.axial_offset[i] = m.p_fixed[i].y() == S(0) && m.p_fixed[i].z() == S(0) &&
+                        (m.type[i] == JointType::kRevolute ||
+                         (m.axis_parent[i].y() == S(0) && m.axis_parent[i].z() == S(0)));
     m.total_mass_kg += params.joints[i].body.mass_kg;
   }
   m.payload = pl;

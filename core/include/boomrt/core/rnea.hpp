@@ -69,16 +69,32 @@ inline V3<S> to_parent(S ca, S sa, S c, S s, const V3<S>& v) {
   }
 }
 
+// Products with vectors known (from the model) to lie on the x axis: a x (px, 0, 0)
+// and (hx, 0, 0) x b. Floating point cannot drop a multiplication by zero on its own.
+template <typename S>
+inline V3<S> cross_x(const V3<S>& a, S px) { return {S(0), a.z * px, -a.y * px}; }
+template <typename S>
+inline V3<S> x_cross(S hx, const V3<S>& b) { return {S(0), -hx * b.z, hx * b.y}; }
+template <typename S>
+inline V3<S> diag_mul(const std::array<S, 6>& I, const V3<S>& v) { return {I[0] * v.x, I[1] * v.y, I[2] * v.z}; }
+
 // Outward step for link i: carries (w, wd, vd) from frame i-1 into frame i and
-// stores the link's inertial wrench about frame i's origin.
-template <AlphaKind K, typename S, int N>
+// stores the link's inertial wrench about frame i's origin. kAxialOffset: frame i's
+// origin lies on x_{i-1} (p = (px, 0, 0)); kAxialBody: the body's centre of mass lies
+// on x_i and its inertia about the origin is diagonal (a boom section).
+template <AlphaKind K, bool kAxialOffset, bool kAxialBody, typename S, int N>
 inline void outward(const Model<S, N>& model, Data<S, N>& data, std::size_t i, S qd, S qdd, V3<S>& w,
                     V3<S>& wd, V3<S>& vd) {
   const S ca = model.cos_alpha[i], sa = model.sin_alpha[i];
   const S c = data.cos_phi[i], s = data.sin_phi[i];
   const V3<S> p = v3(data.p[i]);
   // Acceleration of frame i's origin, still in the parent's axes.
-  const V3<S> vd_parent = cross(wd, p) + cross(w, cross(w, p)) + vd;
+  V3<S> vd_parent;
+  if constexpr (kAxialOffset) {
+    vd_parent = cross_x(wd, p.x) + cross(w, cross_x(w, p.x)) + vd;
+  } else {
+    vd_parent = cross(wd, p) + cross(w, cross(w, p)) + vd;
+  }
   const V3<S> w_in = to_child<K>(ca, sa, c, s, w);
   const V3<S> wd_in = to_child<K>(ca, sa, c, s, wd);
   vd = to_child<K>(ca, sa, c, s, vd_parent);
@@ -96,21 +112,58 @@ inline void outward(const Model<S, N>& model, Data<S, N>& data, std::size_t i, S
   }
   // Newton-Euler about frame i's origin using the body's first moment h = m c:
   //   F = m vd + wd x h + w x (w x h),  N = I_o wd + w x I_o w + h x vd.
-  const V3<S> h = v3(model.first_moment_kgm[i]);
   const std::array<S, 6>& Io = model.inertia_origin_sym[i];
-  store(data.force[i], model.mass_kg[i] * vd + cross(wd, h) + cross(w, cross(w, h)));
-  store(data.moment[i], sym_mul(Io, wd) + cross(w, sym_mul(Io, w)) + cross(h, vd));
+  const S m = model.mass_kg[i];
+  if constexpr (kAxialBody) {
+    const S hx = model.first_moment_kgm[i].x();
+    store(data.force[i], m * vd + cross_x(wd, hx) + cross(w, cross_x(w, hx)));
+    store(data.moment[i], diag_mul(Io, wd) + cross(w, diag_mul(Io, w)) + x_cross(hx, vd));
+  } else {
+    const V3<S> h = v3(model.first_moment_kgm[i]);
+    store(data.force[i], m * vd + cross(wd, h) + cross(w, cross(w, h)));
+    store(data.moment[i], sym_mul(Io, wd) + cross(w, sym_mul(Io, w)) + cross(h, vd));
+  }
+}
+
+template <AlphaKind K, typename S, int N>
+inline void outward_shaped(const Model<S, N>& model, Data<S, N>& data, std::size_t i, S qd, S qdd,
+                           V3<S>& w, V3<S>& wd, V3<S>& vd) {
+  if (model.axial_offset[i]) {
+    if (model.axial_body[i]) {
+      outward<K, true, true>(model, data, i, qd, qdd, w, wd, vd);
+    } else {
+      outward<K, true, false>(model, data, i, qd, qdd, w, wd, vd);
+    }
+  } else if (model.axial_body[i]) {
+    outward<K, false, true>(model, data, i, qd, qdd, w, wd, vd);
+  } else {
+    outward<K, false, false>(model, data, i, qd, qdd, w, wd, vd);
+  }
 }
 
 // Inward step: adds link i's joint wrench, moved into frame i-1, to link i-1's.
-template <AlphaKind K, typename S, int N>
+template <AlphaKind K, bool kAxialOffset, typename S, int N>
 inline void inward(const Model<S, N>& model, Data<S, N>& data, std::size_t i) {
   const S ca = model.cos_alpha[i], sa = model.sin_alpha[i];
   const S c = data.cos_phi[i], s = data.sin_phi[i];
   const V3<S> f = to_parent<K>(ca, sa, c, s, v3(data.force[i]));
-  const V3<S> n = to_parent<K>(ca, sa, c, s, v3(data.moment[i])) + cross(v3(data.p[i]), f);
+  V3<S> n = to_parent<K>(ca, sa, c, s, v3(data.moment[i]));
+  if constexpr (kAxialOffset) {
+    n = n + x_cross(data.p[i].x(), f);
+  } else {
+    n = n + cross(v3(data.p[i]), f);
+  }
   store(data.force[i - 1], v3(data.force[i - 1]) + f);
   store(data.moment[i - 1], v3(data.moment[i - 1]) + n);
+}
+
+template <AlphaKind K, typename S, int N>
+inline void inward_shaped(const Model<S, N>& model, Data<S, N>& data, std::size_t i) {
+  if (model.axial_offset[i]) {
+    inward<K, true>(model, data, i);
+  } else {
+    inward<K, false>(model, data, i);
+  }
 }
 
 template <typename S, int N>
@@ -135,18 +188,18 @@ void rnea_passes(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     const Eigen::Index k = static_cast<Eigen::Index>(i);
     switch (model.alpha_kind[i]) {
-      case AlphaKind::kZero: outward<AlphaKind::kZero>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
-      case AlphaKind::kPlusHalfPi: outward<AlphaKind::kPlusHalfPi>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
-      case AlphaKind::kMinusHalfPi: outward<AlphaKind::kMinusHalfPi>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
-      default: outward<AlphaKind::kGeneral>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
+      case AlphaKind::kZero: outward_shaped<AlphaKind::kZero>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
+      case AlphaKind::kPlusHalfPi: outward_shaped<AlphaKind::kPlusHalfPi>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
+      case AlphaKind::kMinusHalfPi: outward_shaped<AlphaKind::kMinusHalfPi>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
+      default: outward_shaped<AlphaKind::kGeneral>(model, data, i, qd[k], qdd[k], w, wd, vd); break;
     }
   }
   for (std::size_t i = static_cast<std::size_t>(N) - 1; i > 0; --i) {
     switch (model.alpha_kind[i]) {
-      case AlphaKind::kZero: inward<AlphaKind::kZero>(model, data, i); break;
-      case AlphaKind::kPlusHalfPi: inward<AlphaKind::kPlusHalfPi>(model, data, i); break;
-      case AlphaKind::kMinusHalfPi: inward<AlphaKind::kMinusHalfPi>(model, data, i); break;
-      default: inward<AlphaKind::kGeneral>(model, data, i); break;
+      case AlphaKind::kZero: inward_shaped<AlphaKind::kZero>(model, data, i); break;
+      case AlphaKind::kPlusHalfPi: inward_shaped<AlphaKind::kPlusHalfPi>(model, data, i); break;
+      case AlphaKind::kMinusHalfPi: inward_shaped<AlphaKind::kMinusHalfPi>(model, data, i); break;
+      default: inward_shaped<AlphaKind::kGeneral>(model, data, i); break;
     }
   }
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
