@@ -170,3 +170,18 @@ TEST(Stability, NonFiniteInputIsRejectedNotStable) {
   EXPECT_EQ(a.status, bt::QuasiStaticStatus::kRejectedInput);
   EXPECT_TRUE(a.stability.tip_over);
 }
+
+TEST(Stability, ThresholdValidation) {
+  bt::StabilityThresholds<double> t;
+  bt::ThresholdField where = bt::ThresholdField::kMinLoadRatio;
+  EXPECT_EQ(bt::check_thresholds(t, &where), bt::TruckError::kOk);
+  EXPECT_EQ(where, bt::ThresholdField::kNone);
+  t.min_cop_margin_m = -0.1;
+  EXPECT_EQ(bt::check_thresholds(t, &where), bt::TruckError::kNegative);
+  EXPECT_EQ(where, bt::ThresholdField::kMinCopMargin);
+  EXPECT_STREQ(bt::threshold_field_key(where), "truck.stability.min_cop_margin");
+  t = bt::StabilityThresholds<double>{};
+  t.min_force_angle_Nrad = std::nan("");
+  EXPECT_EQ(bt::check_thresholds(t, &where), bt::TruckError::kNonFinite);
+  EXPECT_EQ(where, bt::ThresholdField::kMinForceAngle);
+}

@@ -30,6 +30,7 @@ namespace truck {
   template StabilityCheck<S> check_stability_cases<S>(const TruckModel<S>&, const Wrench<S>*, \
                                                       const Vec3<S>*, std::size_t,           \
                                                       const StabilityThresholds<S>&);        \
+  template TruckError check_thresholds<S>(const StabilityThresholds<S>&, ThresholdField*);   \
   template Vec3<S> gravity_in_truck<S>(S, S, S);                                             \
   template Vec3<S> gravity_on_slope<S>(S, S, S);
 

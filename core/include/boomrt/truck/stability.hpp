@@ -22,6 +22,7 @@
 #include "boomrt/core/types.hpp"
 #include "boomrt/truck/corner.hpp"
 #include "boomrt/truck/model.hpp"
+#include "boomrt/truck/params.hpp"
 #include "boomrt/truck/state.hpp"
 
 namespace boomrt {
@@ -34,6 +35,37 @@ struct StabilityThresholds {
   S min_cop_margin_m = S(0.10);
   S min_force_angle_Nrad = S(2000);  // about 0.035 rad at the default truck's weight
 };
+
+// Which threshold check_thresholds() refused, with its suggested TOML key.
+enum class ThresholdField : unsigned char { kNone, kMinLoadRatio, kMinCopMargin, kMinForceAngle };
+
+constexpr const char* threshold_field_key(ThresholdField f) {
+  switch (f) {
+    case ThresholdField::kNone: return "";
+    case ThresholdField::kMinLoadRatio: return "truck.stability.min_load_ratio";
+    case ThresholdField::kMinCopMargin: return "truck.stability.min_cop_margin";
+    case ThresholdField::kMinForceAngle: return "truck.stability.min_force_angle";
+  }
+  return "";
+}
+
+// Thresholds must be finite and not negative (a negative one would never warn
+// before the truck actually tips).
+template <typename S>
+TruckError check_thresholds(const StabilityThresholds<S>& t, ThresholdField* where) {
+  const S values[] = {t.min_load_ratio, t.min_cop_margin_m, t.min_force_angle_Nrad};
+  const ThresholdField fields[] = {ThresholdField::kMinLoadRatio, ThresholdField::kMinCopMargin,
+                                   ThresholdField::kMinForceAngle};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const TruckError e = detail::check_non_negative(values[k]);
+    if (e != TruckError::kOk) {
+      if (where != nullptr) *where = fields[k];
+      return e;
+    }
+  }
+  if (where != nullptr) *where = ThresholdField::kNone;
+  return TruckError::kOk;
+}
 
 template <typename S>
 struct Stability {
