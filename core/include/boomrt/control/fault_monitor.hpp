@@ -14,8 +14,9 @@
 // A transition happens on the tick whose input completes its condition (reaction
 // times are exact): HOLD entered on tick t faults on tick t + hold_max_ticks; RUN
 // whose last valid input was on tick t holds on tick t + stale_after_ticks; the
-// first tick after power-up is tick 1 and INIT faults on tick startup_timeout_ticks. Within a tick: external fault, then overrun burst, then the
-// state's own rules; in HOLD the hold timeout beats a recovery on the same tick.
+// first tick after power-up is tick 1 and INIT faults on tick startup_timeout_ticks.
+// Within a tick: external fault, then overrun burst, then the state's own rules; in
+// HOLD the hold timeout beats a recovery on the same tick.
 // FAULT is latched: only a reset with fresh valid input leaves it, and it goes
 // through INIT so the estimator and reference restart from the measured state.
 #include <cstdint>

@@ -266,7 +266,10 @@ class ReferenceGenerator {
     path_qdd_.setZero();
     current_.arrived = true;
     target_ = current_.q;
-    for (int i = 0; i < N; ++i) poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(current_.q[i], S(0), S(0), current_.q[i], S(1));
+    for (int i = 0; i < N; ++i) {
+      poly_[static_cast<unsigned>(i)] =
+          Quintic<S>::to_rest(current_.q[i], S(0), S(0), current_.q[i], S(1));
+    }
     t_s_ = S(0);
     duration_s_ = S(0);
   }
@@ -312,7 +315,9 @@ class ReferenceGenerator {
       target_ = target;
       current_.q = target;
       t_s_ = duration_s_ = S(0);
-      for (int i = 0; i < N; ++i) poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(target[i], S(0), S(0), target[i], S(1));
+      for (int i = 0; i < N; ++i) {
+        poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(target[i], S(0), S(0), target[i], S(1));
+      }
       current_.arrived = true;
       path_qd_.setZero();
       path_qdd_.setZero();
@@ -321,15 +326,15 @@ class ReferenceGenerator {
     }
     S T = T0;
     bool found = at_rest;
-    Quintic<S> plan[N];
     S growth = S(1);
     for (int k = 0; k < kCandidates && !found; ++k) {
       const S Tk = T0 * growth;
       growth *= S(kGrowth);
       bool ok = true;
       for (int i = 0; i < N && ok; ++i) {
-        plan[i] = Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], Tk);
-        const QuinticExtremes<S> e = extremes(plan[i], Tk);
+        const Quintic<S> plan =
+            Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], Tk);
+        const QuinticExtremes<S> e = extremes(plan, Tk);
         const S tol = S(1e-6);
         ok = e.qd_abs_max <= limits_.qd_max[i] * (S(1) + tol) &&
              e.qdd_abs_max <= limits_.qdd_max[i] * (S(1) + tol) &&
