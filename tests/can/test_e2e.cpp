@@ -257,3 +257,15 @@ TEST(E2eReceiver, MaxDeltaIsClampedToTheCounterRange) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(E2eReceiverDeadline, AnEndlessTimeoutDoesNotWrapAround) {
+  using namespace boomrt::can;
+  E2EReceiver rx;
+  rx.configure(0x08FF1081U, 0xFF10, E2EReceiverConfig{2, ~std::uint64_t{0}}, 5000);
+  EXPECT_EQ(rx.deadline_us(), ~std::uint64_t{0});
+  EXPECT_EQ(rx.poll(1'000'000'000), E2EStatus::kNoNewData);
+}
+
+}  // namespace

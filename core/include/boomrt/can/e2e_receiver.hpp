@@ -142,8 +142,12 @@ class E2EReceiver {
     return E2EStatus::kNoNewData;
   }
 
-  bool timed_out(std::uint64_t now_us) const { return now_us >= last_ok_us_ + config_.timeout_us; }
-  std::uint64_t deadline_us() const { return last_ok_us_ + config_.timeout_us; }
+  bool timed_out(std::uint64_t now_us) const { return now_us >= deadline_us(); }
+  // last OK + timeout, saturating: a timeout of "forever" never wraps to "now".
+  std::uint64_t deadline_us() const {
+    const std::uint64_t room = ~std::uint64_t{0} - last_ok_us_;
+    return config_.timeout_us > room ? ~std::uint64_t{0} : last_ok_us_ + config_.timeout_us;
+  }
   std::uint64_t last_ok_us() const { return last_ok_us_; }
   std::uint8_t last_counter() const { return last_counter_; }
   bool has_data() const { return have_counter_; }

@@ -21,7 +21,7 @@ enum class TipEdge : std::uint8_t {
   kLeft = 1,   // left wheels
   kRear = 2,   // rear axle
   kRight = 3,  // right wheels
-  kNone = 7,   // not computed (no valid estimate)
+  kNone = 4,   // not computed (no valid estimate); same values as truck::Edge
 };
 
 template <typename S>
@@ -37,13 +37,13 @@ template <typename S>
 struct StabilityMessage {
   using Value = StabilityMeasures<S>;
   static constexpr MessageSpec kSpec{"Stability", ge::kStability, 3, Sender::kEcu, 1};
-  static constexpr SignalSpec kCriticalEdge{12, 3, false, 1.0, 0.0, 0.0, 7.0};
+  static constexpr SignalSpec kCriticalEdge{12, 3, false, 1.0, 0.0, 0.0, 4.0};
   static constexpr SignalSpec kTipOver{15, 1, false, 1.0, 0.0, 0.0, 1.0};
   static constexpr SignalSpec kMinLoadRatio{16, 16, false, 1e-4, 0.0, 0.0, 6.5535};
   static constexpr SignalSpec kCopMargin{32, 16, true, 1e-4, 0.0, -3.2768, 3.2767};
   static constexpr SignalSpec kForceAngle{48, 16, true, 1e-4, 0.0, -3.2768, 3.2767};
 
-  static constexpr bool valid_edge(std::uint8_t e) { return e <= 3 || e == 7; }
+  static constexpr bool valid_edge(std::uint8_t e) { return e <= 4; }
 
   static EncodeStatus pack(const Value& v, unsigned /*frame*/, Payload& d) {
     EncodeStatus st = EncodeStatus::kOk;
