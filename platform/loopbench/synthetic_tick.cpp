@@ -44,8 +44,7 @@ bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double perio
       return false;
     }
   }
-  ecu_rx_.configure(addressing_, can::RxConfig{}, clock_.now_us());
-  monitor_rx_.configure(addressing_, can::RxConfig{}, clock_.now_us());
+  receivers_configured_ = false;  // on the first tick, at the loop's time
   return true;
 }
 
@@ -63,6 +62,12 @@ void SyntheticTick::trajectory(double t_s, VecN<double, kJoints>& q, VecN<double
 platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept {
   static_cast<void>(deadline_us);
   ++counters_.ticks;
+  clock_.now_us_ = now_us;
+  if (!receivers_configured_) {
+    ecu_rx_.configure(addressing_, can::RxConfig{}, now_us);
+    monitor_rx_.configure(addressing_, can::RxConfig{}, now_us);
+    receivers_configured_ = true;
+  }
   bool degraded = false;
   VecN<double, kJoints> q_true, qd, qdd;
   trajectory(static_cast<double>(tick_index_++) * period_s_, q_true, qd, qdd);

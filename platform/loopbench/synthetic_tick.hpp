@@ -17,7 +17,6 @@
 #include "boomrt/config/machine_config.hpp"
 #include "boomrt/core/boom.hpp"
 #include "boomrt/hal/in_process_bus.hpp"
-#include "boomrt/hal/monotonic_clock.hpp"
 #include "boomrt/platform/tick.hpp"
 
 namespace boomrt::loopbench {
@@ -59,7 +58,14 @@ class SyntheticTick final : public platform::Tick {
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
 
-  hal::MonotonicClock clock_{};
+  // The bus stamps frames with the loop's time, so the run is the same on a fake clock.
+  class TickClock final : public hal::Clock {
+   public:
+    std::uint64_t now_us() const noexcept override { return now_us_; }
+    std::uint64_t now_us_ = 0;
+  };
+  TickClock clock_{};
+  bool receivers_configured_ = false;
   hal::InProcessBus bus_;
   can::CanAddressing addressing_{};
   // Constructed in place by init() with their filters (std::optional: no heap).

@@ -3,7 +3,7 @@
 // be tested exactly. Releases lie on a fixed grid start + k * period; each tick must
 // end by the next release. A tick that ends after it has missed one or more
 // releases: they are counted and skipped, and the next release is the first grid
-// point after the tick's end. Late ticks are never run back to back to catch up.
+// point at or after the tick's end. Late ticks are never run back to back to catch up.
 #include <cstdint>
 
 namespace boomrt::platform {
@@ -33,7 +33,8 @@ class DeadlineSchedule {
     std::uint64_t next = release_ns_ + period_ns_;
     std::uint64_t skipped = 0;
     if (end_ns > next) {
-      skipped = (end_ns - next) / period_ns_ + 1;  // every grid point < end_ns
+      // every grid point before end_ns; one that equals end_ns is still on time
+      skipped = (end_ns - next + period_ns_ - 1) / period_ns_;
       next += skipped * period_ns_;
     }
     release_ns_ = next;

@@ -1,0 +1,87 @@
+// The loop's hot path allocates nothing: 100,000 fake-clock ticks under an
+// AllocationScope, with a trivial tick and with the loop benchmark's full tick
+// (RNE, wrenches, mass matrix, CAN encode -> in-process bus -> decode and back).
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "boomrt/platform/periodic_loop.hpp"
+#include "fake_time_source.hpp"
+#include "synthetic_tick.hpp"
+
+namespace boomrt::platform {
+namespace {
+
+constexpr std::uint64_t kTicks = 100'000;
+
+class VaryingTick final : public Tick {
+ public:
+  explicit VaryingTick(test::FakeTimeSource& t) : time_(t) {}
+  TickStatus tick(std::uint64_t now_us, std::uint64_t) noexcept override {
+    // Compute times from 1 us to ~1.3 ms so every histogram region and overruns occur.
+    state_ = state_ * 6364136223846793005ULL + 1442695040888963407ULL;
+    time_.advance(1000 + (state_ >> 33) % 1'300'000);
+    last_us_ = now_us;
+    return TickStatus::kOk;
+  }
+
+ private:
+  test::FakeTimeSource& time_;
+  std::uint64_t state_ = 1;
+  std::uint64_t last_us_ = 0;
+};
+
+TEST(LoopNoAllocation, HundredThousandTicksWithOverruns) {
+  test::FakeTimeSource time;
+  time.set_latency(7'000);
+  VaryingTick tick(time);
+  LoopConfig c;
+  c.max_ticks = kTicks;
+  PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  std::size_t allocations = 0;
+  {
+    test::AllocationScope scope;
+    EXPECT_EQ(loop.run(tick, stop), LoopExit::kTickLimit);
+    const LoopStatsSnapshot s = loop.statistics().snapshot();  // telemetry read: no allocation either
+    EXPECT_EQ(s.ticks, kTicks);
+    allocations = scope.allocations();
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_GT(loop.statistics().overruns(), 0U);  // the run did exercise the skip path
+}
+
+TEST(LoopNoAllocation, HundredThousandSyntheticTicks) {
+  config::MachineConfig<5> machine;
+  config::ConfigError err;
+  ASSERT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err))
+      << err.to_string();
+  auto tick = std::make_unique<loopbench::SyntheticTick>();
+  std::string error;
+  ASSERT_TRUE(tick->init(machine, 1e-3, error)) << error;
+  test::FakeTimeSource time;
+  LoopConfig c;
+  c.max_ticks = kTicks;
+  PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  std::size_t allocations = 0;
+  {
+    test::AllocationScope scope;
+    EXPECT_EQ(loop.run(*tick, stop), LoopExit::kTickLimit);
+    allocations = scope.allocations();
+  }
+  EXPECT_EQ(allocations, 0U);
+  const loopbench::SyntheticTickCounters& k = tick->counters();
+  EXPECT_EQ(k.ticks, kTicks);
+  EXPECT_EQ(k.samples_decoded, kTicks);  // every sample crossed the bus and passed E2E
+  EXPECT_EQ(k.wrenches_decoded, kTicks);
+  EXPECT_EQ(k.position_mismatches, 0U);
+  EXPECT_EQ(k.wrench_mismatches, 0U);
+  EXPECT_EQ(k.send_failures, 0U);
+  EXPECT_EQ(loop.statistics().snapshot().ticks_degraded, 0U);
+}
+
+}  // namespace
+}  // namespace boomrt::platform

@@ -1,0 +1,112 @@
+// boomrt-loopbench and boomrt-ecu run as a user runs them: argument errors exit 2
+// with a message; a short real loopbench run prints JSON with every key (its
+// timing values are not asserted: the machines are noisy VMs).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "mini_json.hpp"
+#include "run_tool.hpp"
+
+namespace boomrt::test {
+namespace {
+
+TEST(LoopbenchTool, BadArgumentsExitTwoWithAMessage) {
+  for (const char* args : {"", "--seconds", "--seconds abc", "--seconds 0", "--seconds 1 --rate -5",
+                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000"}) {
+    const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << "args: " << args;
+    EXPECT_NE(r.err.find("boomrt-loopbench: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("usage:"), std::string::npos);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(LoopbenchTool, MissingConfigExitsTwo) {
+  const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, "--seconds 1 --config /nonexistent/boom.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/boom.toml"), std::string::npos) << r.err;
+}
+
+TEST(LoopbenchTool, HelpExitsZero) {
+  const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, "--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--seconds"), std::string::npos);
+}
+
+void expect_summary(const Json& j, const std::string& name) {
+  ASSERT_TRUE(j.has(name)) << name;
+  const Json& s = j.at(name);
+  ASSERT_EQ(s.type, Json::Type::kObject) << name;
+  for (const char* k : {"min", "mean", "p50", "p99", "p999", "max"}) {
+    ASSERT_TRUE(s.has(k)) << name << "." << k;
+    EXPECT_EQ(s.at(k).type, Json::Type::kNumber) << name << "." << k;
+  }
+  // Order statistics are ordered whatever the machine's noise.
+  EXPECT_LE(s.at("min").number, s.at("p50").number) << name;
+  EXPECT_LE(s.at("p50").number, s.at("p99").number) << name;
+  EXPECT_LE(s.at("p99").number, s.at("p999").number) << name;
+  EXPECT_LE(s.at("p999").number, s.at("max").number) << name;
+}
+
+TEST(LoopbenchTool, ShortRunPrintsJsonWithEveryKey) {
+  const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, "--seconds 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Json j;
+  ASSERT_TRUE(parse_json(r.out, j)) << r.out;
+  ASSERT_EQ(j.type, Json::Type::kObject);
+  for (const char* k : {"ticks", "overruns", "allocations"}) {
+    ASSERT_TRUE(j.has(k)) << k;
+    EXPECT_EQ(j.at(k).type, Json::Type::kNumber) << k;
+  }
+  EXPECT_EQ(j.at("ticks").number, 1000.0);      // 1 s at 1 kHz: the tick count is exact
+  EXPECT_EQ(j.at("allocations").number, 0.0);   // the loop never allocates
+  EXPECT_EQ(j.at("can_mismatches").number, 0.0);
+  EXPECT_EQ(j.at("can_samples_decoded").number, 1000.0);
+  expect_summary(j, "compute_us");
+  expect_summary(j, "wake_latency_us");
+  ASSERT_TRUE(j.has("cyclictest"));
+  if (j.at("cyclictest").type != Json::Type::kNull) {
+    expect_summary(j, "cyclictest");
+    EXPECT_EQ(j.at("p99_wake_ratio").type, Json::Type::kNumber);
+  }
+}
+
+TEST(LoopbenchTool, NoCyclictestGivesNull) {
+  const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, "--seconds 0.1 --json --no-cyclictest");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Json j;
+  ASSERT_TRUE(parse_json(r.out, j)) << r.out;
+  EXPECT_EQ(j.at("cyclictest").type, Json::Type::kNull);
+  EXPECT_EQ(j.at("ticks").number, 100.0);
+}
+
+TEST(EcuTool, BadArgumentsExitTwo) {
+  for (const char* args : {"", "--can", "--can vcan0 --rate 0", "--can vcan0 --rate x", "--can vcan0 --what"}) {
+    const ToolResult r = run_tool(BOOMRT_ECU_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << "args: " << args;
+    EXPECT_NE(r.err.find("boomrt-ecu: "), std::string::npos) << r.err;
+  }
+  const ToolResult help = run_tool(BOOMRT_ECU_EXE, "--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--can"), std::string::npos);
+}
+
+TEST(EcuTool, UnusableCanInterfaceIsAClearErrorNotACrash) {
+  // No such interface here (and no CAN in this kernel): exit 3 with the reason.
+  const ToolResult r = run_tool(BOOMRT_ECU_EXE, "--can boomrtnone0 --no-rt");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("cannot open CAN interface 'boomrtnone0'"), std::string::npos) << r.err;
+  const ToolResult longname = run_tool(BOOMRT_ECU_EXE, "--can an_interface_name_too_long --no-rt");
+  EXPECT_EQ(longname.exit_code, 3);
+  EXPECT_NE(longname.err.find("too long"), std::string::npos) << longname.err;
+}
+
+TEST(EcuTool, BadConfigExitsTwo) {
+  const ToolResult r = run_tool(BOOMRT_ECU_EXE, "--can vcan0 --config /nonexistent.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent.toml"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace boomrt::test
