@@ -13,3 +13,8 @@ boomrt_add_gtest(boomrt_control_loop_tests
     test_closed_loop.cpp
     test_control_no_alloc.cpp
   LABELS unit)
+
+# Not a test: one control tick for instruction counting under callgrind (docs/control.md).
+add_executable(boomrt-control-callcount control_callcount.cpp)
+target_link_libraries(boomrt-control-callcount PRIVATE boomrt::core)
+boomrt_strict(boomrt-control-callcount)
