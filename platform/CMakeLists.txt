@@ -26,8 +26,13 @@ target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
 boomrt_strict(boomrt-loopbench)
 
 # boomrt-ecu: the ECU executable (platform + hal + core; no simulation code).
-add_executable(boomrt-ecu ecu/ecu_main.cpp ecu/ecu_tick.cpp)
-target_include_directories(boomrt-ecu PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/ecu)
-target_link_libraries(boomrt-ecu PRIVATE boomrt_platform)
+# The ECU tick (read -> executive_step -> write) is a library so tests drive it
+# over the in-process bus.
+add_library(boomrt_ecu_tick STATIC ecu/ecu_tick.cpp)
+target_include_directories(boomrt_ecu_tick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ecu)
+target_link_libraries(boomrt_ecu_tick PUBLIC boomrt_platform)
+boomrt_strict(boomrt_ecu_tick)
+add_executable(boomrt-ecu ecu/ecu_main.cpp)
+target_link_libraries(boomrt-ecu PRIVATE boomrt_ecu_tick)
 target_compile_definitions(boomrt-ecu PRIVATE BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
 boomrt_strict(boomrt-ecu)

@@ -1,0 +1,161 @@
+// The ECU tick over the in-process bus: positions in, CG wrench and heartbeat out,
+// stale input reported, no allocation over 100,000 ticks. The published wrench is
+// checked against statics (the boom's whole weight on the mount, nothing sideways),
+// not against the code that computed it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/hal/in_process_bus.hpp"
+#include "boomrt/platform/periodic_loop.hpp"
+#include "ecu_tick.hpp"
+#include "fake_time_source.hpp"
+
+namespace boomrt::ecu {
+namespace {
+
+class FixedClock final : public hal::Clock {
+ public:
+  std::uint64_t now_us() const noexcept override { return now; }
+  std::uint64_t now = 0;
+};
+
+hal::CanFilterList filters_for(const can::MessageSpec& spec, const can::CanAddressing& a) {
+  hal::CanFilterList list;
+  for (unsigned k = 0; k < spec.frames; ++k) {
+    hal::CanIdFilter f;
+    f.id = can::frame_id(spec, a, k);
+    list.add(f);
+  }
+  return list;
+}
+
+// The boom's sensor node and a telemetry monitor around the ECU tick, stepped by a
+// wrapper tick that plays the sensor before the ECU and reads the bus after it.
+struct Rig {
+  FixedClock clock;
+  hal::InProcessBus bus{clock};
+  can::CanAddressing addressing{};
+  hal::InProcessNode sensor{bus, hal::CanFilterList{}};
+  hal::InProcessNode ecu_node{bus, filters_for(Set::Positions::kSpec, addressing)};
+  hal::InProcessNode monitor{bus, [this] {
+                               hal::CanFilterList l = filters_for(Set::Wrench::kSpec, addressing);
+                               hal::CanIdFilter hb;
+                               hb.id = can::frame_id(Set::EcuHeartbeat::kSpec, addressing, 0);
+                               l.add(hb);
+                               return l;
+                             }()};
+  can::RxDispatcher<double, kJoints> monitor_rx{};
+  EcuExecutive executive{};
+  std::unique_ptr<EcuTick> tick;
+  double total_mass_kg = 0;
+  double gravity = 0;
+
+  bool init(std::string& error) {
+    config::MachineConfig<kJoints> cfg;
+    config::ConfigError err;
+    if (!config::load_machine<kJoints>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err) ||
+        !config::build_model_from(cfg, executive.model, err)) {
+      error = err.to_string();
+      return false;
+    }
+    for (const auto& j : cfg.boom.joints) total_mass_kg += j.body.mass_kg;
+    total_mass_kg += cfg.boom.payload.mass_kg;
+    gravity = cfg.boom.gravity_mps2;
+    tick = std::make_unique<EcuTick>(ecu_node, executive, addressing, 0);
+    monitor_rx.configure(addressing, can::RxConfig{}, 0);
+    return true;
+  }
+};
+
+class SensorThenEcu final : public platform::Tick {
+ public:
+  explicit SensorThenEcu(Rig& r) : rig_(r) {}
+  platform::TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept override {
+    rig_.clock.now = now_us;
+    if (sending) {
+      can::JointPositions<double, kJoints> p;
+      p.position_rad_or_m = {0.4 + 1e-6 * static_cast<double>(n_ % 1000), 0.5, 0.3, 0.6, 0.2};
+      std::array<can::Frame, Set::Positions::kSpec.frames> f{};
+      can::encode_all<Set::Positions>(p, counter_, rig_.addressing, f);
+      counter_ = can::next_alive_counter(counter_);
+      for (const can::Frame& fr : f) rig_.sensor.send(fr);
+    }
+    ++n_;
+    const platform::TickStatus s = rig_.tick->tick(now_us, deadline_us);
+    std::size_t n = 0;
+    rig_.monitor.receive(frames_, n);
+    for (std::size_t i = 0; i < n; ++i) rig_.monitor_rx.dispatch(frames_[i], now_us);
+    if (rig_.monitor_rx.cg_wrench().poll(now_us) == can::E2EStatus::kOk) ++wrenches;
+    if (rig_.monitor_rx.ecu_heartbeat().poll(now_us) == can::E2EStatus::kOk) ++heartbeats;
+    if (s == platform::TickStatus::kDegraded) ++degraded;
+    return s;
+  }
+  bool sending = true;
+  std::uint64_t wrenches = 0, heartbeats = 0, degraded = 0;
+
+ private:
+  Rig& rig_;
+  std::array<can::Frame, 16> frames_{};
+  std::uint8_t counter_ = 0;
+  std::uint64_t n_ = 0;
+};
+
+TEST(EcuTick, PublishesTheStaticWrenchAndHeartbeatWithoutAllocating) {
+  auto rig = std::make_unique<Rig>();
+  std::string error;
+  ASSERT_TRUE(rig->init(error)) << error;
+  SensorThenEcu tick(*rig);
+  test::FakeTimeSource time;
+  platform::LoopConfig c;
+  c.max_ticks = 100'000;  // 100 s of 1 kHz
+  platform::PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  std::size_t allocations = 0;
+  {
+    test::AllocationScope scope;
+    ASSERT_EQ(loop.run(tick, stop), platform::LoopExit::kTickLimit);
+    allocations = scope.allocations();
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(tick.degraded, 0U);
+  EXPECT_EQ(rig->tick->counters().frames_received, 3U * 100'000U);
+  EXPECT_EQ(rig->tick->counters().send_errors, 0U);
+  // 100 Hz wrench and 10 Hz heartbeat over 100 s (the first of each on tick 0).
+  EXPECT_NEAR(static_cast<double>(tick.wrenches), 10'000.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(tick.heartbeats), 1'000.0, 1.0);
+  // Statics: at rest the boom presses its whole weight down on the truck, and with
+  // gravity along -z nothing sideways. 2 N per bit on the wire.
+  const auto& w = rig->monitor_rx.cg_wrench().value();
+  EXPECT_NEAR(w.force_N[2], -rig->total_mass_kg * rig->gravity, 1.0 + 1e-9);
+  EXPECT_NEAR(w.force_N[0], 0.0, 1.0);
+  EXPECT_NEAR(w.force_N[1], 0.0, 1.0);
+  EXPECT_EQ(rig->monitor_rx.ecu_heartbeat().value().state, can::NodeState::kInit);  // never actuates
+}
+
+TEST(EcuTick, StaleInputIsReportedAsDegraded) {
+  auto rig = std::make_unique<Rig>();
+  std::string error;
+  ASSERT_TRUE(rig->init(error)) << error;
+  SensorThenEcu tick(*rig);
+  test::FakeTimeSource time;
+  platform::LoopConfig c;
+  c.max_ticks = 100;
+  platform::PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(loop.run(tick, stop), platform::LoopExit::kTickLimit);
+  EXPECT_EQ(tick.degraded, 0U);
+  tick.sending = false;  // the sensor goes quiet
+  ASSERT_EQ(loop.run(tick, stop), platform::LoopExit::kTickLimit);
+  // The control receiver's timeout is 10 ms (RxConfig): from then on every period is stale.
+  EXPECT_GE(tick.degraded, 85U);
+  EXPECT_LE(tick.degraded, 92U);
+  EXPECT_EQ(rig->tick->counters().stale_periods, tick.degraded);
+}
+
+}  // namespace
+}  // namespace boomrt::ecu
