@@ -4,5 +4,7 @@
 namespace boomrt::cli {
 
 int cmd_dynamics(int argc, char** argv);
+int cmd_loads(int argc, char** argv);
+int cmd_envelope(int argc, char** argv);
 
 }  // namespace boomrt::cli

@@ -18,6 +18,8 @@ struct Command {
 const Command kCommands[] = {
     {"dynamics", boomrt::cli::cmd_dynamics,
      "joint forces and the boom's wrench on the truck for one (q, qd, qdd)"},
+    {"loads", boomrt::cli::cmd_loads, "the truck's wheel loads and tip-over stability under the boom"},
+    {"envelope", boomrt::cli::cmd_envelope, "stability margins as the turntable slews a full turn"},
 };
 
 void print_help() {

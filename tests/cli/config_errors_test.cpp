@@ -169,6 +169,19 @@ TEST(ConfigErrors, SyntaxErrorAndMissingFile) {
   EXPECT_NE(m.err.find("/nonexistent/boom.toml: cannot read file"), std::string::npos) << m.err;
 }
 
+TEST(ConfigErrors, TruckTablesAreCheckedKeyByKey) {
+  const std::string text = edited("track = 1.90", "track = 0.0", 2);
+  expect_config_error("rear_track", text, line_of(text, "track = 0.0"), "truck.rear.track", "must be positive");
+  const std::string text2 = edited("tire_rate = 750.0e3", "tire_rate = 750.0e3\ntyre_rate = 1.0");
+  expect_config_error("truck_unknown", text2, line_of(text2, "tyre_rate = 1.0"), "truck.front.tyre_rate",
+                      "unknown key");
+  const std::string text3 = edited("damping = 12.0e3", "damping = -1.0");
+  expect_config_error("damping", text3, line_of(text3, "damping = -1.0"), "truck.rear.damping", "must not be negative");
+  const std::string text4 = edited("[truck.front]", "[truck.stability]\nmin_load_ratio = -0.5\n\n[truck.front]");
+  expect_config_error("threshold", text4, line_of(text4, "min_load_ratio = -0.5"), "truck.stability.min_load_ratio",
+                      "must not be negative");
+}
+
 TEST(ConfigErrors, NegativePayloadAndRevoluteAxis) {
   const std::string text = edited("mass = 159.0", "mass = -1.0");
   expect_config_error("payload", text, line_of(text, "mass = -1.0"), "boom.payload.mass", "must not be negative");

@@ -269,8 +269,17 @@ bool read_joint(Reader& r, const toml::table& jt, int index, MachineConfig<N>& o
   return read_body(r, jt, line, path, j.body);
 }
 
+bool non_negative(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+                  double& out) {
+  if (!r.number(t, line, path, key, out)) return false;
+  if (out < 0) {
+    return r.fail(line_of(*t.get(key)), Reader::join(path, key), "must not be negative (got " + fmt(out) + ")");
+  }
+  return true;
+}
+
 bool read_axle(Reader& r, const toml::table& truck, int truck_line, const char* key,
-               TruckAxleSection& axle) {
+               truck::AxleParams<double>& axle) {
   const std::string path = std::string("truck.") + key;
   const toml::table* t = r.table(truck, truck_line, "truck", key, true);
   if (t == nullptr) return false;
@@ -280,24 +289,54 @@ bool read_axle(Reader& r, const toml::table& truck, int truck_line, const char* 
          r.positive(*t, line, path, "track", axle.track_m) &&
          r.positive(*t, line, path, "unsprung_mass", axle.unsprung_mass_kg) &&
          r.positive(*t, line, path, "spring_rate", axle.spring_rate_Npm) &&
-         r.positive(*t, line, path, "damping", axle.damping_Nspm) &&
+         non_negative(r, *t, line, path, "damping", axle.damping_Nspm) &&
          r.positive(*t, line, path, "tire_rate", axle.tire_rate_Npm) &&
-         r.positive(*t, line, path, "tire_damping", axle.tire_damping_Nspm);
+         non_negative(r, *t, line, path, "tire_damping", axle.tire_damping_Nspm);
 }
 
-bool read_truck(Reader& r, const toml::table& root, TruckSection& truck) {
+bool read_stability(Reader& r, const toml::table& truck, int truck_line,
+                    truck::StabilityThresholds<double>& thr) {
+  const toml::table* t = r.table(truck, truck_line, "truck", "stability", false);
+  if (t == nullptr) return true;  // the documented defaults of StabilityThresholds
+  const int line = line_of(*t);
+  const std::string path = "truck.stability";
+  auto optional = [&](std::string_view key, double& out) {
+    return t->get(key) == nullptr || non_negative(r, *t, line, path, key, out);
+  };
+  return r.only_keys(*t, path, {"min_load_ratio", "min_cop_margin", "min_force_angle"}) &&
+         optional("min_load_ratio", thr.min_load_ratio) && optional("min_cop_margin", thr.min_cop_margin_m) &&
+         optional("min_force_angle", thr.min_force_angle_Nrad);
+}
+
+bool read_truck(Reader& r, const toml::table& root, truck::TruckParams<double>& truck,
+                truck::StabilityThresholds<double>& thr) {
   const toml::table* t = r.table(root, 1, "", "truck", true);
   if (t == nullptr) return false;
   const int line = line_of(*t);
-  return r.only_keys(*t, "truck", {"sprung_mass", "cg_to_front_axle", "cg_to_rear_axle",
-                                   "cg_height", "roll_inertia", "pitch_inertia", "front", "rear"}) &&
-         r.positive(*t, line, "truck", "sprung_mass", truck.sprung_mass_kg) &&
-         r.positive(*t, line, "truck", "cg_to_front_axle", truck.cg_to_front_axle_m) &&
-         r.positive(*t, line, "truck", "cg_to_rear_axle", truck.cg_to_rear_axle_m) &&
-         r.positive(*t, line, "truck", "cg_height", truck.cg_height_m) &&
-         r.positive(*t, line, "truck", "roll_inertia", truck.roll_inertia_kgm2) &&
-         r.positive(*t, line, "truck", "pitch_inertia", truck.pitch_inertia_kgm2) &&
-         read_axle(r, *t, line, "front", truck.front) && read_axle(r, *t, line, "rear", truck.rear);
+  if (!(r.only_keys(*t, "truck", {"sprung_mass", "cg_to_front_axle", "cg_to_rear_axle", "cg_height",
+                                  "roll_inertia", "pitch_inertia", "front", "rear", "stability"}) &&
+        r.positive(*t, line, "truck", "sprung_mass", truck.sprung_mass_kg) &&
+        r.positive(*t, line, "truck", "cg_to_front_axle", truck.cg_to_front_axle_m) &&
+        r.positive(*t, line, "truck", "cg_to_rear_axle", truck.cg_to_rear_axle_m) &&
+        r.positive(*t, line, "truck", "cg_height", truck.cg_height_m) &&
+        r.positive(*t, line, "truck", "roll_inertia", truck.roll_inertia_kgm2) &&
+        r.positive(*t, line, "truck", "pitch_inertia", truck.pitch_inertia_kgm2) &&
+        read_axle(r, *t, line, "front", truck.front) && read_axle(r, *t, line, "rear", truck.rear) &&
+        read_stability(r, *t, line, thr))) {
+    return false;
+  }
+  // The truck model's own checks are the last word.
+  truck::TruckField field = truck::TruckField::kNone;
+  const truck::TruckError e = truck::check_truck(truck, &field);
+  if (e != truck::TruckError::kOk) {
+    return r.fail(line, truck::truck_field_key(field), truck::truck_error_message(e));
+  }
+  truck::ThresholdField tf = truck::ThresholdField::kNone;
+  const truck::TruckError te = truck::check_thresholds(thr, &tf);
+  if (te != truck::TruckError::kOk) {
+    return r.fail(line, truck::threshold_field_key(tf), truck::truck_error_message(te));
+  }
+  return true;
 }
 
 template <int N>
@@ -346,6 +385,7 @@ bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& e
   if (const toml::table* env = r.table(root, 1, "", "environment", false)) {
     if (!r.only_keys(*env, "environment", {"gravity"})) return false;
     if (!r.positive(*env, line_of(*env), "environment", "gravity", cfg.boom.gravity_mps2)) return false;
+    cfg.truck.gravity_mps2 = cfg.boom.gravity_mps2;
   }
 
   const toml::table* boom = r.table(root, 1, "", "boom", true);
@@ -392,7 +432,7 @@ bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& e
                   "must not be negative (got " + fmt(cfg.boom.payload.mass_kg) + ")");
   }
 
-  if (!read_truck(r, root, cfg.truck)) return false;
+  if (!read_truck(r, root, cfg.truck, cfg.stability)) return false;
   if (!read_control<N>(r, root, cfg.control)) return false;
 
   // The core's own validation is the last word (it sees the merged model).

@@ -8,29 +8,10 @@
 
 #include "boomrt/config/config_error.hpp"
 #include "boomrt/core/model.hpp"
+#include "boomrt/truck/params.hpp"
+#include "boomrt/truck/stability.hpp"
 
 namespace boomrt::config {
-
-// The [truck], [truck.front] and [truck.rear] tables, key for key.
-struct TruckAxleSection {
-  double track_m = 0;
-  double unsprung_mass_kg = 0;
-  double spring_rate_Npm = 0;
-  double damping_Nspm = 0;
-  double tire_rate_Npm = 0;
-  double tire_damping_Nspm = 0;
-};
-
-struct TruckSection {
-  double sprung_mass_kg = 0;
-  double cg_to_front_axle_m = 0;
-  double cg_to_rear_axle_m = 0;
-  double cg_height_m = 0;
-  double roll_inertia_kgm2 = 0;
-  double pitch_inertia_kgm2 = 0;
-  TruckAxleSection front{};
-  TruckAxleSection rear{};
-};
 
 template <int N>
 struct ControlSection {
@@ -43,7 +24,8 @@ struct MachineConfig {
   std::string path;
   ModelParams<double, N> boom{};
   std::array<std::string, N> joint_names{};
-  TruckSection truck{};
+  truck::TruckParams<double> truck{};            // [truck], [truck.front], [truck.rear]
+  truck::StabilityThresholds<double> stability{};  // [truck.stability] (optional)
   ControlSection<N> control{};
 };
 

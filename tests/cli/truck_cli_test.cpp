@@ -1,0 +1,204 @@
+// `boomrt loads` and `boomrt envelope` as a user runs them: the JSON's balance
+// identities, symmetry, the boom swinging load from side to side, lift-off and
+// tip-over, the envelope sweep and its plot, and bad arguments.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "run_cli.hpp"
+
+namespace boomrt::test {
+namespace {
+
+const std::string kConfig = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
+// Sprung 5000 kg + unsprung 2 x 175 + 2 x 275 kg of the default truck.
+const double kTruckWeight_N = 5900.0 * 9.80665;
+
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(json, m, re)) << key << " in " << json;
+  return m.empty() ? NAN : std::strtod(m[1].str().c_str(), nullptr);
+}
+
+std::string json_text(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":(\"[^\"]*\"|true|false)");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(json, m, re)) << key << " in " << json;
+  return m.empty() ? "" : m[1].str();
+}
+
+std::vector<double> json_array(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":\\[([^\\]]*)\\]");
+  std::smatch m;
+  std::vector<double> out;
+  if (!std::regex_search(json, m, re)) return out;
+  const std::string body = m[1];
+  std::size_t start = 0;
+  while (start < body.size()) {
+    std::size_t comma = body.find(',', start);
+    if (comma == std::string::npos) comma = body.size();
+    const std::string item = body.substr(start, comma - start);
+    out.push_back(item == "true" ? 1.0 : item == "false" ? 0.0 : std::strtod(item.c_str(), nullptr));
+    start = comma + 1;
+  }
+  return out;
+}
+
+struct Loads {
+  double fl, fr, rl, rr, fz, mx, my;
+  std::string json;
+};
+
+Loads loads(const std::string& args) {
+  const CliResult r = run_cli("loads --config '" + kConfig + "' " + args + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  Loads l{};
+  l.json = r.out;
+  l.fl = json_number(r.out, "fl");
+  l.fr = json_number(r.out, "fr");
+  l.rl = json_number(r.out, "rl");
+  l.rr = json_number(r.out, "rr");
+  const std::size_t cg = r.out.find("\"cg_wrench\"");
+  const std::vector<double> f = json_array(r.out.substr(cg), "force");
+  const std::vector<double> m = json_array(r.out.substr(cg), "moment");
+  EXPECT_EQ(f.size(), 3u);
+  EXPECT_EQ(m.size(), 3u);
+  if (f.size() == 3 && m.size() == 3) {
+    l.fz = f[2];
+    l.mx = m[0];
+    l.my = m[1];
+  }
+  return l;
+}
+
+TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
+  const Loads l = loads("--q 0.7,0.5,0.3,0.6,0.2");
+  for (const char* key : {"wheel_loads", "lifted", "cg_wrench", "stability", "min_load_ratio", "cop_margin_m",
+                          "force_angle", "critical_edge", "tip_over"}) {
+    EXPECT_NE(l.json.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+  // Level ground: the loads carry the truck's weight plus the boom's downward force.
+  const double sum = l.fl + l.fr + l.rl + l.rr;
+  EXPECT_NEAR(sum, kTruckWeight_N - l.fz, 1e-9 * sum);
+  EXPECT_EQ(json_text(l.json, "tip_over"), "false");
+}
+
+TEST(LoadsCli, BoomForwardGivesSymmetricLoads) {
+  const Loads l = loads("--q 0,0.5,0.3,0.6,0.2");
+  EXPECT_NEAR(l.fl, l.fr, 1e-9 * l.fl);
+  EXPECT_NEAR(l.rl, l.rr, 1e-9 * l.rl);
+}
+
+TEST(LoadsCli, SwingingTheBoomToTheLeftMovesLoadFromTheRightWheels) {
+  const Loads fwd = loads("--q 0,0.3,0,1.2,0");
+  const Loads left = loads("--q 1.5707963267948966,0.3,0,1.2,0");
+  EXPECT_GT(left.fl, fwd.fl);
+  EXPECT_GT(left.rl, fwd.rl);
+  EXPECT_LT(left.fr, fwd.fr);
+  EXPECT_LT(left.rr, fwd.rr);
+  // The boom's rolling moment is positive (left side down) to the left.
+  EXPECT_LT(left.mx, 0.0);
+}
+
+TEST(LoadsCli, HeavyPayloadLiftsAWheelAndAHeavierOneTipsTheTruck) {
+  const std::string pose = "--q 1.5707963267948966,0,0,1.2,0";
+  const Loads rated = loads(pose);
+  EXPECT_EQ(json_text(rated.json, "status"), "\"ok\"");
+  // Find where a wheel starts to lift (or the truck tips): bisection on the payload.
+  auto beyond = [](const Loads& l) {
+    return l.json.find("\"lifted\":{\"fl\":false,\"fr\":false,\"rl\":false,\"rr\":false}") == std::string::npos ||
+           l.json.find("\"status\":\"tip_over\"") != std::string::npos;
+  };
+  double lo = 159, hi = 20000;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    char arg[64];
+    std::snprintf(arg, sizeof arg, " --payload %.9f", mid);
+    (beyond(loads(pose + arg)) ? hi : lo) = mid;
+  }
+  RecordProperty("lift_off_payload_kg", std::to_string(hi));
+  EXPECT_GT(hi, 159.0);
+  EXPECT_LT(hi, 20000.0);
+  // Just past lift-off the truck still stands, on three wheels, and says which one lifted.
+  char arg[64];
+  std::snprintf(arg, sizeof arg, " --payload %.9f", hi);
+  const Loads lifted = loads(pose + arg);
+  EXPECT_EQ(json_text(lifted.json, "status"), "\"ok\"") << lifted.json;
+  EXPECT_EQ(json_number(lifted.json, "contacts"), 3.0) << lifted.json;
+  EXPECT_NE(lifted.json.find("true"), std::string::npos) << lifted.json;
+  EXPECT_GE(std::min({lifted.fl, lifted.fr, lifted.rl, lifted.rr}), 0.0);
+  const Loads tipped = loads(pose + " --payload 50000");
+  EXPECT_EQ(json_text(tipped.json, "status"), "\"tip_over\"");
+  EXPECT_EQ(json_text(tipped.json, "tip_over"), "true");
+}
+
+TEST(LoadsCli, SlopeChangesTheBalance) {
+  const Loads level = loads("--q 0,0.3,0,0.6,0");
+  const Loads slope = loads("--q 0,0.3,0,0.6,0 --slope-roll 0.0872664626");
+  EXPECT_NE(level.fl - level.fr, slope.fl - slope.fr);
+  // Rolled left side up: the right wheels carry more.
+  EXPECT_GT(slope.fr, slope.fl);
+}
+
+TEST(LoadsCli, TableOutput) {
+  const CliResult r = run_cli("loads --config '" + kConfig + "' --q 0,0.3,0,0.6,0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* word : {"front left", "rear right", "min load ratio", "centre of pressure", "force angle"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+TEST(LoadsCli, BadArgumentsExitTwo) {
+  for (const char* args : {"--q 0,0.3,0,0.6,0 --payload -5", "--q 0,0.3,0,0.6,0 --slope-roll abc",
+                           "--q 0,0.3,0", "--q 0,3.0,0,0.6,0"}) {
+    const CliResult r = run_cli("loads --config '" + kConfig + "' " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_FALSE(r.err.empty()) << args;
+  }
+}
+
+TEST(EnvelopeCli, SweepsAFullTurnSymmetrically) {
+  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> angles = json_array(r.out, "angles_deg");
+  const std::vector<double> margin = json_array(r.out, "cop_margin_m");
+  const std::vector<double> beta = json_array(r.out, "force_angle");
+  ASSERT_EQ(angles.size(), 73u);
+  ASSERT_EQ(margin.size(), 73u);
+  ASSERT_EQ(beta.size(), 73u);
+  EXPECT_EQ(angles.front(), 0.0);
+  EXPECT_EQ(angles.back(), 360.0);
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    EXPECT_NEAR(margin[k], margin[72 - k], 1e-9) << angles[k];  // the truck is symmetric left/right
+  }
+  // Over the side is less stable than over the cab.
+  EXPECT_LT(beta[18], beta[0]);
+  EXPECT_LE(json_number(r.out, "worst_force_angle"), beta[18]);
+}
+
+TEST(EnvelopeCli, PlotsAPng) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string png = ::testing::TempDir() + "/envelope_test.png";
+  std::remove(png.c_str());
+  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 10 --plot '" + png + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string bytes = read_file(png);
+  ASSERT_GT(bytes.size(), 1000u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_TRUE(read_file(png + ".tmp").empty()) << "the temporary file was renamed away";
+}
+
+TEST(EnvelopeCli, BadStepIsRefused) {
+  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--step-deg must be between 0.1 and 90"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace boomrt::test
