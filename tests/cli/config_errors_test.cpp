@@ -177,7 +177,7 @@ TEST(ConfigErrors, TruckTablesAreCheckedKeyByKey) {
                       "unknown key");
   const std::string text3 = edited("damping = 12.0e3", "damping = -1.0");
   expect_config_error("damping", text3, line_of(text3, "damping = -1.0"), "truck.rear.damping", "must not be negative");
-  const std::string text4 = edited("[truck.front]", "[truck.stability]\nmin_load_ratio = -0.5\n\n[truck.front]");
+  const std::string text4 = edited("min_load_ratio = 0.10", "min_load_ratio = -0.5");
   expect_config_error("threshold", text4, line_of(text4, "min_load_ratio = -0.5"), "truck.stability.min_load_ratio",
                       "must not be negative");
 }
