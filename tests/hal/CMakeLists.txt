@@ -6,12 +6,3 @@ boomrt_add_gtest(boomrt_hal_tests
           test_message_filters.cpp
   LIBS boomrt::hal
   LABELS unit)
-
-# HAL benchmarks, a binary of their own until boomrt-bench links boomrt::hal
-# (then bench_hal.cpp moves to tests/bench/ unchanged).
-find_package(benchmark QUIET)
-if(BOOMRT_BUILD_BENCH AND benchmark_FOUND)
-  add_executable(boomrt-hal-bench bench_hal.cpp)
-  target_link_libraries(boomrt-hal-bench PRIVATE boomrt::hal benchmark::benchmark benchmark::benchmark_main)
-  boomrt_strict(boomrt-hal-bench)
-endif()
