@@ -29,6 +29,8 @@ bool RealtimeReport::complete(const RealtimeConfig& asked) const noexcept {
 }
 
 std::size_t prefault_stack(std::size_t kib) noexcept {
+  constexpr std::size_t kMaxKib = 64 * 1024;  // also when RLIMIT_STACK is unlimited
+  if (kib > kMaxKib) kib = kMaxKib;
   rlimit limit{};
   if (getrlimit(RLIMIT_STACK, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
     const std::size_t cap_kib = static_cast<std::size_t>(limit.rlim_cur / 1024);

@@ -41,7 +41,7 @@ struct RealtimeReport {
 RealtimeReport setup_realtime(const RealtimeConfig& config, std::FILE* diagnostics = stderr) noexcept;
 
 // Touches kib KiB of stack below the caller's frame so later ticks take no page
-// faults there. Returns the KiB touched (clamped to leave 64 KiB of RLIMIT_STACK).
+// faults there. Returns the KiB touched (at most 64 MiB, and 64 KiB under RLIMIT_STACK).
 std::size_t prefault_stack(std::size_t kib) noexcept;
 
 // One line: "SCHED_FIFO 80, memory locked, stack 256 KiB, cpu 1, cpu_dma_latency 0".
