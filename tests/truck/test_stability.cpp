@@ -2,6 +2,7 @@
 // the tipping point, thresholds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -169,6 +170,41 @@ TEST(Stability, NonFiniteInputIsRejectedNotStable) {
   const auto a = bt::assess_truck(m, in, bt::StabilityThresholds<double>{});
   EXPECT_EQ(a.status, bt::QuasiStaticStatus::kRejectedInput);
   EXPECT_TRUE(a.stability.tip_over);
+  EXPECT_TRUE(a.stability.rejected_input);
+  // Per tick: a NaN load fails safe.
+  bt::WheelLoads<double> loads;
+  loads.load_N = m.static_load_N;
+  loads.load_N[2] = std::nan("");
+  const auto st = bt::evaluate_stability(m, loads, Wrench<double>{}, Vec3<double>(0, 0, -kG),
+                                         bt::StabilityThresholds<double>{});
+  EXPECT_TRUE(st.rejected_input);
+  EXPECT_TRUE(st.tip_over);
+  EXPECT_TRUE(st.tip_over_imminent);
+}
+
+// The per-tick path finds the minimum force angle by a pseudo-angle and one atan2;
+// it must pick the same edge and value as the all-edges path, whatever the load.
+TEST(Stability, PerTickMinimumMatchesAllEdges) {
+  const auto m = boomrt::test::default_truck_model();
+  std::mt19937 rng(11u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const bt::StabilityThresholds<double> thr;
+  for (int k = 0; k < 2000; ++k) {
+    bt::TruckInputs<double> in;
+    in.cg_wrench.force_N = Vec3<double>(5e3 * u(rng), 5e3 * u(rng), -20e3 * (0.5 + 0.5 * u(rng)));
+    in.cg_wrench.moment_Nm = Vec3<double>(90e3 * u(rng), 90e3 * u(rng), 5e3 * u(rng));
+    in.gravity_mps2 = bt::gravity_in_truck(kG, 0.2 * u(rng), 0.2 * u(rng));
+    const auto a = bt::assess_truck(m, in, thr);
+    double min_angle = 1e9;
+    for (double v : a.stability.edge_angle_rad) min_angle = std::min(min_angle, v);
+    EXPECT_DOUBLE_EQ(a.stability.force_angle_rad, min_angle);
+    bt::WheelLoads<double> loads;
+    loads.load_N = m.static_load_N;  // any loads: the force angle does not use them
+    const auto st = bt::evaluate_stability(m, loads, in.cg_wrench, in.gravity_mps2, thr);
+    EXPECT_EQ(st.critical_edge, a.stability.critical_edge);
+    EXPECT_DOUBLE_EQ(st.force_angle_rad, a.stability.force_angle_rad);
+    EXPECT_DOUBLE_EQ(st.edge_angle_rad[bt::index(st.critical_edge)], st.force_angle_rad);
+  }
 }
 
 TEST(Stability, ThresholdValidation) {

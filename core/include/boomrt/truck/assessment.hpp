@@ -36,6 +36,7 @@ TruckAssessment<S> assess_truck(const TruckModel<S>& m, const TruckInputs<S>& in
   out.equilibrium = qs.state;
   out.contacts = qs.contacts;
   if (out.status == QuasiStaticStatus::kRejectedInput) {
+    out.stability.rejected_input = true;
     out.stability.tip_over = true;
     out.stability.tip_over_imminent = true;
     return out;
@@ -43,7 +44,7 @@ TruckAssessment<S> assess_truck(const TruckModel<S>& m, const TruckInputs<S>& in
   S cx = S(0), cy = S(0), total = S(0);
   const bool valid = applied_centre_of_pressure(m, in.cg_wrench, in.gravity_mps2, cx, cy, total);
   out.stability.tip_over = out.status == QuasiStaticStatus::kTipOver;
-  detail::fill_stability(m, out.loads, cx, cy, valid, in.cg_wrench, in.gravity_mps2, thr,
+  detail::fill_stability(m, out.loads, cx, cy, valid, in.cg_wrench, in.gravity_mps2, thr, true,
                          out.stability);
   return out;
 }

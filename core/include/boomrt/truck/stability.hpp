@@ -78,17 +78,33 @@ struct Stability {
   S force_angle_Nrad = S(0);          // beta = min theta_i |f_r|
   S force_angle_rad = S(0);           // min theta_i
   Edge critical_edge = Edge::kNone;   // edge of the minimum force angle
-  std::array<S, kEdges> edge_angle_rad{};  // theta_i per edge (front, left, rear, right)
+  // theta_i per edge (front, left, rear, right). assess_truck() fills all four;
+  // the per-tick evaluate_stability() only the critical edge's (the rest NaN), as
+  // it finds the minimum by a pseudo-angle and calls atan2 once.
+  std::array<S, kEdges> edge_angle_rad{};
   bool tip_over = false;              // no equilibrium: CoP outside or beta < 0
   bool tip_over_imminent = false;     // tip_over, or a measure below its threshold
+  bool rejected_input = false;        // non-finite loads, wrench or gravity: fail safe,
+                                      // both flags set, measures not computed
 };
 
 namespace detail {
 
+// A value that orders angles atan2(y, x) in (-pi, pi] like the angles themselves,
+// with one division instead of an atan2 (the "diamond angle", made signed).
+template <typename S>
+S pseudo_angle(S y, S x) {
+  const S sum = std::fabs(x) + std::fabs(y);
+  if (!(sum > S(0))) return S(0);
+  const S r = y / sum;  // in [-1, 1]
+  if (x >= S(0)) return r;
+  return y >= S(0) ? S(2) - r : S(-2) - r;
+}
+
 template <typename S>
 void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_m, S cop_y_m,
                     bool cop_valid, const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
-                    const StabilityThresholds<S>& thr, Stability<S>& st) {
+                    const StabilityThresholds<S>& thr, bool all_edge_angles, Stability<S>& st) {
   // (a) load ratio.
   st.min_load_ratio = std::numeric_limits<S>::max();
   for (std::size_t i = 0; i < kCorners; ++i) {
@@ -118,7 +134,8 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
   const Vec3<S> f_r = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
   const Vec3<S> n_r = cg_wrench.moment_Nm + m.unsprung_first_moment_kgm.cross(gravity_mps2);
   const S f_norm = f_r.norm();
-  st.force_angle_rad = std::numeric_limits<S>::max();
+  S best = std::numeric_limits<S>::max();
+  S best_y = S(0), best_x = S(1);
   for (std::size_t e = 0; e < kEdges; ++e) {
     const Vec3<S>& axis = m.tip_axis[e];
     // f* = f_r without its component along the axis, plus the moment about the
@@ -129,13 +146,19 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
     const S f_u = -(f_star.x() * m.edge_normal_x[e] + f_star.y() * m.edge_normal_y[e]);
     const S f_w = f_star.z();
     const S l_u = m.tip_normal_out_m[e], l_w = m.tip_normal_up_m[e];
-    const S theta = std::atan2(l_w * f_u - l_u * f_w, l_u * f_u + l_w * f_w);
-    st.edge_angle_rad[e] = theta;
-    if (theta < st.force_angle_rad) {
-      st.force_angle_rad = theta;
+    const S y = l_w * f_u - l_u * f_w;  // theta = atan2(y, x)
+    const S x = l_u * f_u + l_w * f_w;
+    const S p = pseudo_angle(y, x);
+    if (p < best) {
+      best = p;
+      best_y = y;
+      best_x = x;
       st.critical_edge = static_cast<Edge>(e);
     }
+    st.edge_angle_rad[e] = all_edge_angles ? std::atan2(y, x) : std::numeric_limits<S>::quiet_NaN();
   }
+  st.force_angle_rad = std::atan2(best_y, best_x);
+  if (st.critical_edge != Edge::kNone) st.edge_angle_rad[index(st.critical_edge)] = st.force_angle_rad;
   st.force_angle_Nrad = st.force_angle_rad * f_norm;
   st.tip_over = st.tip_over || st.cop_margin_m < S(0) || st.force_angle_Nrad < S(0);
   st.tip_over_imminent = st.tip_over || st.min_load_ratio < thr.min_load_ratio ||
@@ -183,6 +206,15 @@ Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loa
                                 const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
                                 const StabilityThresholds<S>& thr) {
   Stability<S> st;
+  bool finite = cg_wrench.force_N.allFinite() && cg_wrench.moment_Nm.allFinite() &&
+                gravity_mps2.allFinite();
+  for (std::size_t i = 0; i < kCorners; ++i) finite = finite && std::isfinite(loads.load_N[i]);
+  if (!finite) {
+    st.rejected_input = true;
+    st.tip_over = true;
+    st.tip_over_imminent = true;
+    return st;
+  }
   S sx = S(0), sy = S(0), sn = S(0);
   for (std::size_t i = 0; i < kCorners; ++i) {
     sx += m.x_m[i] * loads.load_N[i];
@@ -191,7 +223,7 @@ Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loa
   }
   const bool valid = sn > S(0);
   detail::fill_stability(m, loads, valid ? sx / sn : S(0), valid ? sy / sn : S(0), valid,
-                         cg_wrench, gravity_mps2, thr, st);
+                         cg_wrench, gravity_mps2, thr, false, st);
   return st;
 }
 
