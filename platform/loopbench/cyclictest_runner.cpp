@@ -66,8 +66,9 @@ bool parse_cyclictest_output(const std::string& text, CyclictestResult& out) {
     unsigned long long bucket = 0, count = 0;
     char extra = 0;
     if (std::sscanf(line.c_str(), "%llu %llu %c", &bucket, &count, &extra) == 2 && bucket < 10'000'000ULL) {
-      if (hist.size() <= bucket) hist.resize(bucket + 1, 0);
-      hist[bucket] = count;
+      const auto b = static_cast<std::size_t>(bucket);  // < 1e7: fits every size_t
+      if (hist.size() <= b) hist.resize(b + 1, 0);
+      hist[b] = count;
     }
   }
   if (hist.empty() || !have_total || !have_min || !have_avg || !have_max) {
