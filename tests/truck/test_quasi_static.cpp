@@ -1,6 +1,7 @@
 // Quasi-static wheel loads: balance identities, symmetry, lift-off, tip-over.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -237,4 +238,74 @@ TEST(QuasiStatic, FloatAgreesWithDouble) {
   for (std::size_t i = 0; i < bt::kCorners; ++i) {
     EXPECT_NEAR(static_cast<double>(qf.loads.load_N[i]), qd.loads.load_N[i], 1e-4 * kWeight);
   }
+}
+
+// Against an independent reference: the full 7x7 linear stiffness system assembled
+// here from the parameters (no condensation, no preload solve: the reference
+// preloads from the lever rule), solved by Eigen. Four-wheel cases only.
+TEST(QuasiStatic, MatchesFullStiffnessSolveOnFourWheels) {
+  const auto m = boomrt::test::default_truck_model();
+  const auto p = bt::default_truck<double>();
+  using Mat7 = Eigen::Matrix<double, 7, 7>;
+  using Vec7 = Eigen::Matrix<double, 7, 1>;
+  const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m, L = a + b;
+  const double x[4] = {a, a, -b, -b};
+  const double y[4] = {0.95, -0.95, 0.95, -0.95};
+  const double ms = p.sprung_mass_kg;
+  Mat7 K = Mat7::Zero();
+  double mu[4], kt[4], n0[4];
+  for (int i = 0; i < 4; ++i) {
+    const auto& ax = i < 2 ? p.front : p.rear;
+    Vec7 d = Vec7::Zero();
+    d(0) = -1.0;
+    d(1) = -y[i];
+    d(2) = x[i];
+    d(3 + i) = 1.0;
+    K += ax.spring_rate_Npm * d * d.transpose();
+    K(3 + i, 3 + i) += ax.tire_rate_Npm;
+    mu[i] = ax.unsprung_mass_kg;
+    kt[i] = ax.tire_rate_Npm;
+    n0[i] = ms * kG * (i < 2 ? b : a) / L / 2.0 + mu[i] * kG;
+  }
+  std::mt19937 rng(99u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int checked = 0;
+  for (int k = 0; k < 500; ++k) {
+    bt::TruckInputs<double> in;
+    in.cg_wrench = wrench(2e3 * u(rng), 2e3 * u(rng), -12e3 * (0.5 + 0.5 * u(rng)), 25e3 * u(rng),
+                          25e3 * u(rng), 3e3 * u(rng));
+    in.gravity_mps2 = bt::gravity_in_truck(kG, 0.08 * u(rng), 0.08 * u(rng));
+    for (std::size_t i = 0; i < 4; ++i) in.road_height_m[i] = 0.01 * u(rng);
+    const Vec3<double>& g = in.gravity_mps2;
+    const Wrench<double>& w = in.cg_wrench;
+    const double h = p.cg_height_m;
+    // Generalised forces minus those of the reference (level, no boom).
+    Vec7 rhs;
+    rhs(0) = w.force_N.z() + ms * g.z() + ms * kG;
+    rhs(1) = w.moment_Nm.x() - h * (w.force_N.y() + ms * g.y());
+    rhs(2) = w.moment_Nm.y() + h * (w.force_N.x() + ms * g.x());
+    for (int i = 0; i < 4; ++i) {
+      rhs(3 + i) = mu[i] * (kG + g.z()) + kt[i] * in.road_height_m[static_cast<std::size_t>(i)];
+    }
+    const Vec7 q = K.ldlt().solve(rhs);
+    double loads[4];
+    bool all_down = true;
+    for (int i = 0; i < 4; ++i) {
+      loads[i] = n0[i] + kt[i] * (in.road_height_m[static_cast<std::size_t>(i)] - q(3 + i));
+      all_down = all_down && loads[i] > 0.0;
+    }
+    if (!all_down) continue;
+    bt::QuasiStatic<double> qs;
+    ASSERT_EQ(bt::quasi_static(m, in, qs), bt::QuasiStaticStatus::kOk);
+    ASSERT_EQ(qs.contacts, 4);
+    for (std::size_t i = 0; i < 4; ++i) {
+      EXPECT_NEAR(qs.loads.load_N[i], loads[i], 1e-9 * kWeight);
+      EXPECT_NEAR(qs.state.wheel_m[i], q(3 + static_cast<Eigen::Index>(i)), 1e-12);
+    }
+    EXPECT_NEAR(qs.state.heave_m, q(0), 1e-12);
+    EXPECT_NEAR(qs.state.roll_rad, q(1), 1e-12);
+    EXPECT_NEAR(qs.state.pitch_rad, q(2), 1e-12);
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
 }
