@@ -15,6 +15,7 @@
 // Margin-increasing motion is never slowed: it is how the operator gets out.
 // The whole velocity vector is scaled, so the direction of motion is kept; a position
 // reference generator is slowed the same way by advancing it by scale * dt.
+#include <cmath>
 #include <cstdint>
 
 #include "boomrt/control/joint_mask.hpp"
@@ -99,13 +100,10 @@ class EnvelopeProtection {
     const S scale = velocity_scale(margin, margin_predicted, out.reason);
     out.velocity_scale = scale;
     out.qd_limited = scale * qd_operator;
-    switch (out.reason) {
-      case EnvelopeReason::kSlowed: ++counters_.slowed_ticks; break;
-      case EnvelopeReason::kRefused: ++counters_.refused_ticks; break;
-      case EnvelopeReason::kMarginInvalid: ++counters_.invalid_margin_ticks; break;
-      case EnvelopeReason::kClear:
-      case EnvelopeReason::kIncreasingMargin: break;
-    }
+    counters_.slowed_ticks += static_cast<std::uint32_t>(out.reason == EnvelopeReason::kSlowed);
+    counters_.refused_ticks += static_cast<std::uint32_t>(out.reason == EnvelopeReason::kRefused);
+    counters_.invalid_margin_ticks +=
+        static_cast<std::uint32_t>(out.reason == EnvelopeReason::kMarginInvalid);
     return out;
   }
 
@@ -119,28 +117,25 @@ class EnvelopeProtection {
   }
 
   // The scale alone (for a position reference: advance it by scale * dt).
+  // Written as selections rather than early returns, so that every region costs
+  // the same (the executive's tick must not depend on the data).
   S velocity_scale(S margin, S margin_predicted, EnvelopeReason& reason) const {
-    if (!is_finite(margin) || !is_finite(margin_predicted)) {
-      reason = EnvelopeReason::kMarginInvalid;
-      return S(0);
-    }
+    const bool valid = is_finite(margin) && is_finite(margin_predicted);
     const bool reducing = margin_predicted < margin;
     const S m_eff = reducing ? margin_predicted : margin;
-    if (m_eff >= config_.warning_margin) {
-      reason = EnvelopeReason::kClear;
-      return S(1);
-    }
-    if (!reducing) {
-      reason = EnvelopeReason::kIncreasingMargin;
-      return S(1);
-    }
-    if (m_eff <= config_.limit_margin) {
-      reason = EnvelopeReason::kRefused;
-      return S(0);
-    }
-    const S x = (m_eff - config_.limit_margin) / (config_.warning_margin - config_.limit_margin);
-    reason = EnvelopeReason::kSlowed;
-    return x * x * (S(3) - S(2) * x);
+    S x = (m_eff - config_.limit_margin) / (config_.warning_margin - config_.limit_margin);
+    x = valid ? std::fmin(std::fmax(x, S(0)), S(1)) : S(0);
+    const S ramp = x * x * (S(3) - S(2) * x);
+    const bool clear = m_eff >= config_.warning_margin;
+    const bool pass = clear || !reducing;
+    const bool refuse = !pass && m_eff <= config_.limit_margin;
+    reason = !valid  ? EnvelopeReason::kMarginInvalid
+             : clear  ? EnvelopeReason::kClear
+             : pass   ? EnvelopeReason::kIncreasingMargin
+             : refuse ? EnvelopeReason::kRefused
+                      : EnvelopeReason::kSlowed;
+    const S scale = pass ? S(1) : (refuse ? S(0) : ramp);
+    return valid ? scale : S(0);
   }
 
   const EnvelopeCounters& counters() const { return counters_; }

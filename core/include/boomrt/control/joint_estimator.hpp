@@ -177,10 +177,8 @@ class JointEstimator {
       const JointMask bit = joint_bit(i);
       const bool has_sample = (fresh & bit) != 0U;
       const S y = q_meas[i];
-      if (!has_sample) {
-        ++counters_.samples_missed;
-        rep.predicted |= bit;
-      }
+      counters_.samples_missed += static_cast<std::uint32_t>(!has_sample);
+      rep.predicted |= has_sample ? 0U : bit;
       if ((initialized_ & bit) == 0U) {
         // Waiting for the first sample: take it as it is.
         if (has_sample && is_finite(y)) {
@@ -199,30 +197,28 @@ class JointEstimator {
       const S q_pred = state_.q[i] + T * state_.qd[i] + half_T2 * state_.qdd[i];
       const S qd_pred = state_.qd[i] + T * state_.qdd[i];
       const S qdd_pred = state_.qdd[i];
-      const S r = y - q_pred;
-      bool accept = has_sample;
-      if (has_sample && !is_finite(y)) {
-        ++counters_.rejected_non_finite;
-        accept = false;
-      } else if (has_sample && std::fabs(r) > config_.max_step[i]) {
-        ++counters_.rejected_jump;
-        accept = false;
-      }
-      if (has_sample && !accept) {
-        rep.rejected |= bit;
-        if (consecutive_rejects_[u] < config_.max_consecutive_rejects) ++consecutive_rejects_[u];
-        if (consecutive_rejects_[u] >= config_.max_consecutive_rejects) lost_ |= bit;
-      }
+      // Every check is evaluated on every tick (the same work whatever the sample), and
+      // counters move by 0 or 1.
+      const bool finite = is_finite(y);
+      const S r = finite ? y - q_pred : S(0);
+      const bool jump = std::fabs(r) > config_.max_step[i];
+      const bool accept = has_sample && finite && !jump;
+      const bool refused = has_sample && !accept;
+      counters_.rejected_non_finite += static_cast<std::uint32_t>(has_sample && !finite);
+      counters_.rejected_jump += static_cast<std::uint32_t>(has_sample && finite && jump);
+      counters_.samples_accepted += static_cast<std::uint32_t>(accept);
+      rep.rejected |= refused ? bit : 0U;
+      const std::uint32_t rejects = consecutive_rejects_[u];
+      const std::uint32_t next =
+          rejects + static_cast<std::uint32_t>(rejects < config_.max_consecutive_rejects);
+      consecutive_rejects_[u] = accept ? 0U : (refused ? next : rejects);
+      const bool lost_now = consecutive_rejects_[u] >= config_.max_consecutive_rejects;
+      lost_ = lost_now ? (lost_ | bit) : (lost_ & ~bit);
       const AbgGains<S>& g = gains_[u];
       const S rr = accept ? r : S(0);
       state_.q[i] = q_pred + g.alpha * rr;
       state_.qd[i] = qd_pred + beta_over_T_[u] * rr;
       state_.qdd[i] = qdd_pred + two_gamma_over_T2_[u] * rr;
-      if (accept) {
-        ++counters_.samples_accepted;
-        consecutive_rejects_[u] = 0;
-        lost_ &= ~bit;
-      }
     }
     rep.lost = lost_;
     if (lost_ != 0U) {
