@@ -13,8 +13,8 @@ export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stac
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
 start=$(date +%s)
-cmake --preset debug-asan >/dev/null
-cmake --build --preset debug-asan -j "$BOOMRT_JOBS"
+cmake --preset debug-asan >/dev/null || { echo "stage: asan FAILED: configure"; exit 1; }
+cmake --build --preset debug-asan -j "$BOOMRT_JOBS" || { echo "stage: asan FAILED: build"; exit 1; }
 built=$(( $(date +%s) - start ))
 
 log="$(mktemp)"

@@ -15,8 +15,8 @@ scripts/install-deps.sh cortex-m7
 fail() { echo "stage: cortex-m7 FAILED: $*"; exit 1; }
 
 start=$(date +%s)
-cmake --preset cortex-m7 >/dev/null
-cmake --build --preset cortex-m7 -j "$BOOMRT_JOBS"
+cmake --preset cortex-m7 >/dev/null || fail "configure (preset cortex-m7)"
+cmake --build --preset cortex-m7 -j "$BOOMRT_JOBS" || fail "build of core/ (preset cortex-m7)"
 archive=build/cortex-m7/core/libboomrt_core.a
 [ -f "$archive" ] || fail "no $archive"
 
@@ -40,8 +40,8 @@ check_symbols "$archive"
 # The image: same toolchain and build type as the preset.
 img=build/cortex-m7/image
 cmake -S toolchains/cortex-m7 -B "$img" --toolchain "$BOOMRT_ROOT/toolchains/cortex-m7.cmake" \
-      -DCMAKE_BUILD_TYPE=MinSizeRel >/dev/null
-cmake --build "$img" -j "$BOOMRT_JOBS"
+      -DCMAKE_BUILD_TYPE=MinSizeRel >/dev/null || fail "configure of the image"
+cmake --build "$img" -j "$BOOMRT_JOBS" || fail "build of the image"
 elf="$img/boomrt-m7-image.elf"
 echo "== image"
 arm-none-eabi-size "$elf"
