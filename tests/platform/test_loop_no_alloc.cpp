@@ -1,5 +1,5 @@
 // The loop's hot path allocates nothing: 100,000 fake-clock ticks under an
-// AllocationScope, with a trivial tick and with the loop benchmark's full tick
+// AllocationScope with a varying tick, and 20,000 with the loop benchmark's full tick
 // (RNE, wrenches, mass matrix, CAN encode -> in-process bus -> decode and back).
 #include <gtest/gtest.h>
 
@@ -15,6 +15,9 @@ namespace boomrt::platform {
 namespace {
 
 constexpr std::uint64_t kTicks = 100'000;
+// The full synthetic tick is ~0.7 ms per tick under ASan in Debug: 20 s of 1 kHz
+// (every alive counter value many times over) keeps that stage reasonable.
+constexpr std::uint64_t kSyntheticTicks = 20'000;
 
 class VaryingTick final : public Tick {
  public:
@@ -53,7 +56,7 @@ TEST(LoopNoAllocation, HundredThousandTicksWithOverruns) {
   EXPECT_GT(loop.statistics().overruns(), 0U);  // the run did exercise the skip path
 }
 
-TEST(LoopNoAllocation, HundredThousandSyntheticTicks) {
+TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
   config::MachineConfig<5> machine;
   config::ConfigError err;
   ASSERT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err))
@@ -63,7 +66,7 @@ TEST(LoopNoAllocation, HundredThousandSyntheticTicks) {
   ASSERT_TRUE(tick->init(machine, 1e-3, error)) << error;
   test::FakeTimeSource time;
   LoopConfig c;
-  c.max_ticks = kTicks;
+  c.max_ticks = kSyntheticTicks;
   PeriodicLoop loop(time, c);
   std::atomic<bool> stop{false};
   std::size_t allocations = 0;
@@ -74,9 +77,9 @@ TEST(LoopNoAllocation, HundredThousandSyntheticTicks) {
   }
   EXPECT_EQ(allocations, 0U);
   const loopbench::SyntheticTickCounters& k = tick->counters();
-  EXPECT_EQ(k.ticks, kTicks);
-  EXPECT_EQ(k.samples_decoded, kTicks);  // every sample crossed the bus and passed E2E
-  EXPECT_EQ(k.wrenches_decoded, kTicks);
+  EXPECT_EQ(k.ticks, kSyntheticTicks);
+  EXPECT_EQ(k.samples_decoded, kSyntheticTicks);  // every sample crossed the bus and passed E2E
+  EXPECT_EQ(k.wrenches_decoded, kSyntheticTicks);
   EXPECT_EQ(k.position_mismatches, 0U);
   EXPECT_EQ(k.wrench_mismatches, 0U);
   EXPECT_EQ(k.send_failures, 0U);
