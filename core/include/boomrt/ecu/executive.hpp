@@ -1,0 +1,311 @@
+#pragma once
+// One tick of the boom ECU, pure: explicit dt, no OS calls, no heap, a fixed
+// sequence of fixed-size steps (ros2_control's update(), PX4's module core):
+//
+//   joint measurements -> estimator (q, qd, qdd) -> fault state machine
+//   -> RNE for the boom's mount and CG wrench on the truck's slope
+//   -> 7-DOF truck step (dynamic wheel loads) and its stability measures
+//   -> envelope protection (quasi-static margin now and at the operator's
+//      predicted pose) -> reference generator, slowed by the envelope
+//   -> control law for the state (none / track / hold / safe) -> saturation
+//   -> joint commands and telemetry.
+//
+// The I/O around it (CAN frames in and out, the periodic timer) lives outside
+// core/: see ecu/can_io.hpp and platform/.
+#include <cstdint>
+
+#include "boomrt/control/default_gains.hpp"
+#include "boomrt/control/effort_saturation.hpp"
+#include "boomrt/control/envelope_protection.hpp"
+#include "boomrt/control/fault_monitor.hpp"
+#include "boomrt/control/joint_control.hpp"
+#include "boomrt/control/joint_estimator.hpp"
+#include "boomrt/control/joint_mask.hpp"
+#include "boomrt/control/reference_generator.hpp"
+#include "boomrt/can/joint_commands.hpp"
+#include "boomrt/core/boom.hpp"
+#include "boomrt/truck/truck.hpp"
+#include "boomrt/truck/boom_load_cases.hpp"
+
+namespace boomrt::ecu {
+
+enum class ControllerKind : std::uint8_t { kPd, kPdGravity, kComputedTorque };
+
+inline const char* to_string(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::kPd: return "pd";
+    case ControllerKind::kPdGravity: return "pd-gravity";
+    case ControllerKind::kComputedTorque: return "computed-torque";
+  }
+  return "?";
+}
+
+template <typename S, int N>
+struct ExecutiveConfig {
+  S dt_s = S(0.001);
+  ControllerKind controller = ControllerKind::kPdGravity;
+  control::PdGains<S, N> pd{};
+  control::ComputedTorqueGains<S, N> computed_torque = control::ComputedTorqueGains<S, N>::critically_damped(S(6));
+  VecN<S, N> effort_max = VecN<S, N>::Constant(S(2.0e5));  // [N m] or [N]
+  control::EstimatorConfig<S, N> estimator{};
+  control::ReferenceLimits<S, N> reference{};
+  control::EnvelopeConfig<S> envelope{};
+  control::FaultConfig fault{};
+  truck::StabilityThresholds<S> stability{};
+  S envelope_lookahead_s = S(0.5);  // how far ahead the operator's motion is predicted
+};
+
+enum class ExecutiveConfigError : std::uint8_t {
+  kOk,
+  kBadDt,
+  kEstimator,
+  kReference,
+  kEnvelope,
+  kFault,
+  kEffortLimit,
+  kLookahead,
+};
+
+inline const char* to_string(ExecutiveConfigError e) {
+  switch (e) {
+    case ExecutiveConfigError::kOk: return "ok";
+    case ExecutiveConfigError::kBadDt: return "dt must be finite and positive";
+    case ExecutiveConfigError::kEstimator: return "estimator configuration refused";
+    case ExecutiveConfigError::kReference: return "reference limits refused";
+    case ExecutiveConfigError::kEnvelope: return "envelope thresholds refused";
+    case ExecutiveConfigError::kFault: return "fault state machine configuration refused";
+    case ExecutiveConfigError::kEffortLimit: return "effort limits must be finite and positive";
+    case ExecutiveConfigError::kLookahead: return "envelope lookahead must be finite and not negative";
+  }
+  return "?";
+}
+
+template <typename S, int N>
+struct TickInput {
+  std::uint64_t now_us = 0;                // absolute time of this tick
+  VecN<S, N> q_measured = VecN<S, N>::Zero();
+  control::JointMask fresh = 0;            // joints with a fresh, E2E-accepted sample
+  std::uint32_t set_point_seq = 0;         // a new value starts a move to set_point
+  VecN<S, N> set_point = VecN<S, N>::Zero();
+  S move_time_s = S(0);
+  bool reset_request = false;              // clear a latched FAULT (needs valid input)
+  bool overrun = false;                    // the previous tick missed its deadline
+  S slope_roll_rad = S(0);                 // truck attitude from level (ISO 8855)
+  S slope_pitch_rad = S(0);
+};
+
+struct ExecutiveCounters {
+  std::uint32_t ticks = 0;
+  std::uint32_t set_points_accepted = 0;
+  std::uint32_t set_points_refused = 0;
+  std::uint32_t non_finite_commands = 0;
+  std::uint32_t envelope_limited_ticks = 0;
+  std::uint32_t truck_rejected_steps = 0;
+};
+
+template <typename S, int N>
+struct TickOutput {
+  control::EffortCommand<S, N> command{};     // to the actuators (effort after saturation)
+  can::CommandMode mode = can::CommandMode::kDisabled;
+  control::FaultOutput fault{};
+  control::EstimatorReport estimator{};
+  control::JointState<S, N> estimate{};
+  control::ReferenceSample<S, N> reference{};
+  control::EnvelopeOutput<S, N> envelope{};
+  Wrench<S> mount_wrench{};
+  Wrench<S> cg_wrench{};
+  truck::WheelLoads<S> wheel_loads{};
+  truck::Stability<S> stability{};
+  S margin = S(0);                // quasi-static min load ratio now
+  S margin_predicted = S(0);      // at the operator's predicted pose
+  ExecutiveCounters counters{};
+};
+
+template <typename S, int N>
+class Executive {
+ public:
+  // Keeps references to boom and truck: they must outlive the executive.
+  ExecutiveConfigError configure(const Model<S, N>& boom, const truck::TruckModel<S>& truck,
+                                 const ExecutiveConfig<S, N>& config) {
+    if (!(config.dt_s > S(0)) || !std::isfinite(config.dt_s)) return ExecutiveConfigError::kBadDt;
+    for (int i = 0; i < N; ++i) {
+      if (!(config.effort_max[i] > S(0)) || !std::isfinite(config.effort_max[i])) {
+        return ExecutiveConfigError::kEffortLimit;
+      }
+    }
+    if (!(config.envelope_lookahead_s >= S(0)) || !std::isfinite(config.envelope_lookahead_s)) {
+      return ExecutiveConfigError::kLookahead;
+    }
+    if (estimator_.configure(config.estimator) != control::EstimatorConfigError::kOk) {
+      return ExecutiveConfigError::kEstimator;
+    }
+    if (reference_.configure(config.reference) != control::ReferenceConfigError::kOk) {
+      return ExecutiveConfigError::kReference;
+    }
+    if (envelope_.configure(config.envelope) != control::EnvelopeConfigError::kOk) {
+      return ExecutiveConfigError::kEnvelope;
+    }
+    if (fault_.configure(config.fault) != control::FaultConfigError::kOk) return ExecutiveConfigError::kFault;
+    boom_ = &boom;
+    truck_ = &truck;
+    config_ = config;
+    restart();
+    return ExecutiveConfigError::kOk;
+  }
+
+  // Back to INIT with the truck at rest under no boom (counters kept).
+  void restart() {
+    estimator_.reset();
+    fault_.restart();
+    reference_.reset(VecN<S, N>::Zero());
+    truck_data_ = truck::TruckData<S>{};
+    seed_truck_ = true;
+    hold_q_.setZero();
+    pending_fault_ = control::FaultCause::kNone;
+  }
+
+  void step(const TickInput<S, N>& in, TickOutput<S, N>& out) {
+    const Model<S, N>& boom = *boom_;
+    const truck::TruckModel<S>& truck = *truck_;
+    const S dt = config_.dt_s;
+    ++counters_.ticks;
+
+    // 1. Joint state.
+    out.estimator = estimator_.step(in.q_measured, in.fresh, dt);
+    out.estimate = estimator_.state();
+    const control::JointState<S, N>& x = out.estimate;
+
+    // 2. Fault state machine.
+    control::FaultInput fin;
+    fin.input_valid = out.estimator.status == control::EstimatorStatus::kOk;
+    fin.overrun = in.overrun;
+    fin.reset_request = in.reset_request;
+    fin.external_fault = out.estimator.status == control::EstimatorStatus::kLost ? control::FaultCause::kEstimatorLost
+                                                                                : pending_fault_;
+    pending_fault_ = control::FaultCause::kNone;
+    out.fault = fault_.step(fin);
+    const bool run = out.fault.state == control::SystemState::kRun;
+    if (out.fault.entered) {
+      // Every (re)entry starts the reference from where the boom is: no jump.
+      reference_.reset(x.q);
+      hold_q_ = x.q;
+    }
+
+    // 3. New set point (only while running; refused ones are counted).
+    if (in.set_point_seq != last_set_point_seq_) {
+      last_set_point_seq_ = in.set_point_seq;
+      const bool ok = run && reference_.command(in.set_point, in.move_time_s) == control::ReferenceStatus::kOk;
+      ok ? ++counters_.set_points_accepted : ++counters_.set_points_refused;
+    }
+
+    // 4. The boom's wrench on the truck on its slope, from the estimated motion.
+    BaseMotion<S> base;
+    base.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, in.slope_roll_rad, in.slope_pitch_rad, boom.mount_yaw_rad);
+    const Vec3<S> g_truck = truck::gravity_in_truck(truck.gravity_mps2, in.slope_roll_rad, in.slope_pitch_rad);
+    rnea(boom, data_, x.q, x.qd, x.qdd, base);
+    out.mount_wrench = mount_wrench(data_);
+    out.cg_wrench = cg_wrench(boom, out.mount_wrench);
+
+    // 5. Truck: dynamic wheel loads and stability.
+    truck::TruckInputs<S> tin;
+    tin.cg_wrench = out.cg_wrench;
+    tin.gravity_mps2 = g_truck;
+    const truck::TruckAssessment<S> now = truck::assess_truck(truck, tin, config_.stability);
+    if (seed_truck_ || (out.fault.entered && out.fault.previous == control::SystemState::kInit)) {
+      // Start the ride model at rest under the boom as it is now, not with a jump.
+      truck_data_.state = now.equilibrium;
+      seed_truck_ = false;
+    }
+    if (truck::truck_step(truck, truck_data_, tin, dt) != truck::StepStatus::kOk) ++counters_.truck_rejected_steps;
+    out.wheel_loads = truck_data_.loads;
+    out.stability = truck::evaluate_stability(truck, truck_data_.loads, out.cg_wrench, g_truck, config_.stability);
+
+    // 6. Envelope: quasi-static margin now and at the pose the operator's motion
+    //    reaches after the lookahead; slows or refuses margin-reducing motion.
+    const VecN<S, N> q_pred = reference_.current().q + config_.envelope_lookahead_s * reference_.path_qd();
+    truck::TruckInputs<S> pin;
+    pin.gravity_mps2 = g_truck;
+    pin.cg_wrench = truck::held_boom_cg_wrench(boom, data_, q_pred, g_truck);
+    const truck::TruckAssessment<S> pred = truck::assess_truck(truck, pin, config_.stability);
+    out.margin = margin_of(now);
+    out.margin_predicted = margin_of(pred);
+    out.envelope = envelope_.limit(reference_.path_qd(), out.margin, out.margin_predicted);
+    if (out.envelope.velocity_scale < S(1)) ++counters_.envelope_limited_ticks;
+    if (out.envelope.reason == control::EnvelopeReason::kMarginInvalid && run) {
+      pending_fault_ = control::FaultCause::kStabilityInvalid;
+    }
+
+    // 7. Reference, slowed by the envelope (held still outside RUN).
+    out.reference = reference_.step(run ? dt : S(0), run ? out.envelope.velocity_scale : S(0));
+
+    // 8. Control law for the state. Gravity torques are computed every tick so the
+    //    cost does not depend on the state.
+    const VecN<S, N> g = gravity_torques(boom, data_, x.q, base.gravity_mps2);
+    VecN<S, N> effort = VecN<S, N>::Zero();
+    switch (out.fault.actuation) {
+      case control::Actuation::kTrack:
+        effort = track_effort(out.reference, x, g, base);
+        out.mode = can::CommandMode::kEffort;
+        break;
+      case control::Actuation::kHoldPosition:
+        effort = control::pd_gravity_effort(config_.pd, hold_q_, VecN<S, N>(VecN<S, N>::Zero()), x.q, x.qd, g);
+        out.mode = can::CommandMode::kEffort;
+        break;
+      case control::Actuation::kSafe:
+        // Load-holding valves lock the joints; efforts are ignored by the actuators.
+        out.mode = can::CommandMode::kHold;
+        break;
+      case control::Actuation::kNone:
+      default:
+        out.mode = can::CommandMode::kDisabled;
+        break;
+    }
+    out.command = control::saturate_effort(effort, config_.effort_max, effort_counters_);
+    if (out.command.status == control::EffortStatus::kNonFiniteInput) {
+      ++counters_.non_finite_commands;
+      pending_fault_ = control::FaultCause::kNonFiniteCommand;
+      out.command.effort.setZero();
+      out.mode = can::CommandMode::kHold;
+    }
+    out.counters = counters_;
+  }
+
+  const ExecutiveConfig<S, N>& config() const { return config_; }
+  const control::FaultMonitor& fault_monitor() const { return fault_; }
+  const control::EffortCounters& effort_counters() const { return effort_counters_; }
+
+ private:
+  static S margin_of(const truck::TruckAssessment<S>& a) {
+    return a.status == truck::QuasiStaticStatus::kOk ? a.stability.min_load_ratio : S(0);
+  }
+
+  VecN<S, N> track_effort(const control::ReferenceSample<S, N>& r, const control::JointState<S, N>& x,
+                          const VecN<S, N>& g, const BaseMotion<S>& base) {
+    switch (config_.controller) {
+      case ControllerKind::kPd: return control::pd_effort(config_.pd, r.q, r.qd, x.q, x.qd);
+      case ControllerKind::kComputedTorque:
+        return control::computed_torque_effort(config_.computed_torque, *boom_, data_, r.q, r.qd, r.qdd, x.q, x.qd,
+                                               base);
+      case ControllerKind::kPdGravity:
+      default: return control::pd_gravity_effort(config_.pd, r.q, r.qd, x.q, x.qd, g);
+    }
+  }
+
+  const Model<S, N>* boom_ = nullptr;
+  const truck::TruckModel<S>* truck_ = nullptr;
+  ExecutiveConfig<S, N> config_{};
+  Data<S, N> data_{};
+  control::JointEstimator<S, N> estimator_{};
+  control::ReferenceGenerator<S, N> reference_{};
+  control::EnvelopeProtection<S, N> envelope_{};
+  control::FaultMonitor fault_{};
+  control::EffortCounters effort_counters_{};
+  truck::TruckData<S> truck_data_{};
+  VecN<S, N> hold_q_ = VecN<S, N>::Zero();
+  std::uint32_t last_set_point_seq_ = 0;
+  control::FaultCause pending_fault_ = control::FaultCause::kNone;
+  bool seed_truck_ = true;
+  ExecutiveCounters counters_{};
+};
+
+}  // namespace boomrt::ecu

@@ -1,0 +1,262 @@
+// The per-tick executive closed around a forward-dynamics plant: the paper's
+// Simulations 1 and 2 converge, plain PD leaves its gravity error, the fault state
+// machine reacts in its configured number of ticks, envelope protection slows a
+// slew that would tip the truck, and 100,000 ticks allocate nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/ecu/executive.hpp"
+#include "closed_loop_plant.hpp"
+
+namespace boomrt::test {
+namespace {
+
+constexpr double kDt = 0.001;
+constexpr double kHalfDegree = 0.5 * M_PI / 180.0;
+
+struct Rig {
+  config::MachineConfig<5> cfg;
+  Model<double, 5> boom;
+  truck::TruckModel<double> truck;
+  ecu::ExecutiveConfig<double, 5> ecfg;
+  ecu::Executive<double, 5> exec;
+  BoomPlant<5> plant;
+  ecu::TickInput<double, 5> in;
+  ecu::TickOutput<double, 5> out;
+  std::uint64_t now_us = 0;
+
+  explicit Rig(ecu::ControllerKind kind = ecu::ControllerKind::kPdGravity, double payload_kg = -1) {
+    config::ConfigError err;
+    EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
+        << err.to_string();
+    if (payload_kg >= 0) cfg.boom.payload.mass_kg = payload_kg;
+    EXPECT_TRUE(build_model(cfg.boom, boom).ok());
+    truck::TruckField f;
+    EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
+    ecfg.controller = kind;
+    for (int i = 0; i < 5; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      ecfg.pd.kp[i] = cfg.control.kp[k];
+      ecfg.pd.kd[i] = cfg.control.kd[k];
+      ecfg.reference.q_min[i] = boom.q_min[k];
+      ecfg.reference.q_max[i] = boom.q_max[k];
+      ecfg.reference.qd_max[i] = boom.type[k] == JointType::kPrismatic ? 0.2 : 0.5;
+      ecfg.reference.qdd_max[i] = boom.type[k] == JointType::kPrismatic ? 0.4 : 1.0;
+    }
+    // The paper's Kd on the default light joints (extension 299 kg, bucket about
+    // 150 kg m^2 with its payload) puts a closed-loop pole near Kd / inertia ~ 100-300 1/s,
+    // which a 1 kHz loop on an estimated velocity turns into a limit cycle. These rigs
+    // keep the paper's gains on the three heavy joints and damp the light ones less.
+    ecfg.pd.kd[3] = 8000.0;
+    ecfg.pd.kd[4] = 9000.0;
+    ecfg.stability = cfg.stability;
+    // The paper's gains put fast closed-loop poles on the light bucket and extension
+    // joints (Kd / inertia ~ 300 1/s): the velocity estimate must not lag there.
+    ecfg.estimator.bandwidth_hz.setConstant(50.0);
+    EXPECT_EQ(exec.configure(boom, truck, ecfg), ecu::ExecutiveConfigError::kOk);
+    plant.model = &boom;
+  }
+
+  // One tick: sensors -> executive -> plant. `sensors` false: no fresh samples.
+  void tick(bool sensors = true) {
+    in.now_us = now_us;
+    in.q_measured = plant.measured();
+    in.fresh = sensors ? control::all_joints<5>() : 0U;
+    exec.step(in, out);
+    plant.step(out.command.effort, out.mode, kDt);
+    now_us += 1000;
+    in.reset_request = false;
+    in.overrun = false;
+  }
+
+  void run_until_running() {
+    for (int k = 0; k < 200 && out.fault.state != control::SystemState::kRun; ++k) tick();
+    ASSERT_EQ(out.fault.state, control::SystemState::kRun);
+  }
+
+  void command(const VecN<double, 5>& target, double move_time_s) {
+    in.set_point = target;
+    in.move_time_s = move_time_s;
+    ++in.set_point_seq;
+  }
+
+  // Time after which every joint stays within 0.5 degrees (5 mm for the extension)
+  // of `target`, running for `seconds`; -1 when it never settles.
+  double settle(const VecN<double, 5>& target, double seconds) {
+    double settled_at = -1;
+    for (int k = 0; k < static_cast<int>(seconds / kDt); ++k) {
+      tick();
+      bool inside = true;
+      for (int i = 0; i < 5; ++i) {
+        const double tol = boom.type[static_cast<std::size_t>(i)] == JointType::kPrismatic ? 0.005 : kHalfDegree;
+        inside = inside && std::abs(plant.q[i] - target[i]) <= tol;
+      }
+      if (!inside) {
+        settled_at = -1;
+      } else if (settled_at < 0) {
+        settled_at = k * kDt;
+      }
+    }
+    return settled_at;
+  }
+};
+
+VecN<double, 5> pose(double a, double b, double c, double d, double e) {
+  VecN<double, 5> q;
+  q << a, b, c, d, e;
+  return q;
+}
+
+TEST(Executive, PaperSimulation1ConvergesWithPdAndGravityCompensation) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const VecN<double, 5> target = pose(1.0472, 0.261799, 0, 0, 0);
+  rig.command(target, 3.0);
+  const double t = rig.settle(target, 10.0);
+  RecordProperty("settling_time_s", std::to_string(t));
+  EXPECT_GE(t, 2.0);  // the reference takes 3 s; the boom cannot arrive much earlier
+  EXPECT_LE(t, 6.0);  // measured 5.4 s: the turntable trails its reference under PD
+  EXPECT_LT((rig.plant.q - target).cwiseAbs().maxCoeff(), 0.002) << rig.plant.q.transpose() << " est " << rig.out.estimate.q.transpose() << " ref " << rig.out.reference.q.transpose() << " eff " << rig.out.command.effort.transpose() << " cause " << int(rig.out.fault.cause);
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kRun);
+}
+
+TEST(Executive, PaperSimulation2ConvergesWithComputedTorque) {
+  Rig rig(ecu::ControllerKind::kComputedTorque);
+  rig.plant.q = pose(0.785398, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const VecN<double, 5> target = pose(0.785398, 0.261799, 0.523599, 0, 0);
+  rig.command(target, 3.0);
+  const double t = rig.settle(target, 8.0);
+  RecordProperty("settling_time_s", std::to_string(t));
+  EXPECT_GE(t, 2.0);
+  EXPECT_LE(t, 4.5);
+  EXPECT_LT((rig.plant.q - target).cwiseAbs().maxCoeff(), 0.002);
+}
+
+TEST(Executive, PlainPdLeavesTheGravityErrorThatGOverKpPredicts) {
+  Rig rig(ecu::ControllerKind::kPd);
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const VecN<double, 5> target = pose(0, 0.5, 0.3, 0, 0);
+  rig.command(target, 2.0);
+  rig.settle(target, 10.0);
+  Data<double, 5> data;
+  const VecN<double, 5> g = gravity_torques(rig.boom, data, rig.plant.q);
+  for (int i = 1; i <= 2; ++i) {
+    const double predicted = -g[i] / rig.ecfg.pd.kp[i];
+    const double actual = rig.plant.q[i] - target[i];
+    EXPECT_LT(actual, -1e-3) << "joint " << i << " sags under gravity";
+    EXPECT_NEAR(actual, predicted, 0.02 * std::abs(predicted)) << "joint " << i;
+  }
+}
+
+TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
+  Rig rig;
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.run_until_running();
+  const control::FaultConfig& fc = rig.ecfg.fault;
+  int ticks = 0;
+  while (rig.out.fault.state == control::SystemState::kRun && ticks < 1000) {
+    rig.tick(false);
+    ++ticks;
+  }
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kHold);
+  EXPECT_LE(ticks, static_cast<int>(fc.stale_after_ticks) + 1);
+  EXPECT_EQ(rig.out.mode, can::CommandMode::kEffort);  // holding with gravity compensation
+  const VecN<double, 5> held = rig.plant.q;
+  ticks = 0;
+  while (rig.out.fault.state == control::SystemState::kHold && ticks < 10000) {
+    rig.tick(false);
+    ++ticks;
+  }
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kFault);
+  EXPECT_EQ(rig.out.fault.cause, control::FaultCause::kInputStale);
+  EXPECT_LE(ticks, static_cast<int>(fc.hold_max_ticks) + 1);
+  EXPECT_LT((rig.plant.q - held).cwiseAbs().maxCoeff(), 0.01) << "the boom was held, not driven";
+  EXPECT_EQ(rig.out.mode, can::CommandMode::kHold);
+  // Latched: fresh input alone does not clear it; a reset with fresh input does.
+  for (int k = 0; k < 50; ++k) rig.tick();
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kFault);
+  rig.in.reset_request = true;
+  rig.tick();
+  rig.run_until_running();
+}
+
+TEST(Executive, StartUpWithoutSensorsFaultsAfterTheTimeoutWithoutActuating) {
+  Rig rig;
+  const std::uint32_t timeout = rig.ecfg.fault.startup_timeout_ticks;
+  for (std::uint32_t k = 0; k < timeout + 2 && rig.out.fault.state != control::SystemState::kFault; ++k) {
+    rig.tick(false);
+    if (rig.out.fault.state == control::SystemState::kInit) {
+      ASSERT_EQ(rig.out.mode, can::CommandMode::kDisabled);
+      ASSERT_EQ(rig.out.command.effort.cwiseAbs().maxCoeff(), 0.0);
+    }
+  }
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kFault);
+  EXPECT_EQ(rig.out.fault.cause, control::FaultCause::kStartupTimeout);
+  EXPECT_GE(rig.out.counters.ticks, timeout);
+  EXPECT_LE(rig.out.counters.ticks, timeout + 1);
+}
+
+TEST(Executive, OverrunBurstFaults) {
+  Rig rig;
+  rig.run_until_running();
+  for (std::uint32_t k = 0; k < rig.ecfg.fault.overrun_limit && rig.out.fault.state == control::SystemState::kRun;
+       ++k) {
+    rig.in.overrun = true;
+    rig.tick();
+  }
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kFault);
+  EXPECT_EQ(rig.out.fault.cause, control::FaultCause::kOverrunBurst);
+}
+
+TEST(Executive, EnvelopeProtectionSlowsASlewThatWouldTipTheTruck) {
+  // A heavy payload at full reach: forward over the cab is stable, the side is not.
+  Rig rig(ecu::ControllerKind::kPdGravity, 420.0);
+  rig.plant.q = pose(0, 0.0, 0, 1.2, 0);
+  rig.run_until_running();
+  ASSERT_GT(rig.out.margin, rig.ecfg.envelope.warning_margin);
+  rig.command(pose(1.5707963, 0.0, 0, 1.2, 0), 4.0);
+  double min_margin = 1e9;
+  bool slowed = false;
+  for (int k = 0; k < 12000; ++k) {
+    rig.tick();
+    min_margin = std::min(min_margin, rig.out.margin);
+    slowed = slowed || rig.out.envelope.reason == control::EnvelopeReason::kSlowed;
+  }
+  EXPECT_TRUE(slowed);
+  // The slowing goes to zero at the limit: the slew comes to a stop before it.
+  EXPECT_LT(rig.out.envelope.velocity_scale, 0.2);
+  EXPECT_GT(rig.out.margin, rig.ecfg.envelope.limit_margin);
+  EXPECT_GT(rig.out.counters.envelope_limited_ticks, 0u);
+  EXPECT_LT(rig.plant.q[0], 1.5) << "the slew was stopped short of the side";
+  EXPECT_GT(min_margin, 0.5 * rig.ecfg.envelope.limit_margin) << "the truck kept its wheels loaded";
+  // Turning back (margin-increasing) is allowed.
+  rig.command(pose(0, 0.0, 0, 1.2, 0), 4.0);
+  for (int k = 0; k < 8000; ++k) rig.tick();
+  EXPECT_LT(std::abs(rig.plant.q[0]), 0.02);
+}
+
+TEST(Executive, HundredThousandTicksAllocateNothing) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  rig.command(pose(1.0472, 0.4, 0.2, 0.3, 0.1), 5.0);
+  AllocationScope scope;
+  for (int k = 0; k < 100000; ++k) {
+    rig.in.now_us = rig.now_us;
+    rig.in.q_measured = rig.plant.measured();
+    rig.in.fresh = control::all_joints<5>();
+    rig.exec.step(rig.in, rig.out);
+    rig.now_us += 1000;
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+}
+
+}  // namespace
+}  // namespace boomrt::test
