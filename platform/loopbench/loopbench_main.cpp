@@ -2,9 +2,11 @@
 // with the loop's period, duration and scheduling; then the real PeriodicLoop runs
 // the tick for the same time. Both are reported side by side with the ratio of the
 // p99 wake-up latencies (on a shared VM only that ratio means anything).
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -116,6 +118,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "boomrt-loopbench: %s\n%s", error.c_str(), loopbench::loopbench_usage());
       return kExitUsage;
     case loopbench::ParseOutcome::kRun: break;
+  }
+  const long cpus = sysconf(_SC_NPROCESSORS_CONF);
+  if (opt.cpu >= 0 && cpus > 0 && opt.cpu >= cpus) {
+    std::fprintf(stderr, "boomrt-loopbench: --cpu %d: this machine has CPUs 0..%ld\n%s", opt.cpu, cpus - 1,
+                 loopbench::loopbench_usage());
+    return kExitUsage;
   }
 
   int joints = 0;

@@ -13,7 +13,8 @@ namespace {
 
 TEST(LoopbenchTool, BadArgumentsExitTwoWithAMessage) {
   for (const char* args : {"", "--seconds", "--seconds abc", "--seconds 0", "--seconds 1 --rate -5",
-                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000"}) {
+                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000",
+                           "--seconds 1 --cpu 1023"}) {
     const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
     EXPECT_NE(r.err.find("boomrt-loopbench: "), std::string::npos) << r.err;
