@@ -18,6 +18,9 @@ platform::TickStatus executive_step(EcuExecutive& ex, const EcuInputs& in, EcuOu
     out.send_heartbeat = true;
     out.heartbeat.state = can::NodeState::kInit;  // the placeholder never leaves INIT
     out.heartbeat.uptime_ms = static_cast<std::uint32_t>((in.now_us - ex.start_us) / 1000);
+    out.send_status = true;
+    out.status.mode = can::ControllerMode::kInit;
+    out.status.overrun_count = in.overruns_total;
   }
   if (in.have_positions && in.now_us - ex.last_wrench_us >= 10'000) {  // 100 Hz telemetry
     ex.last_wrench_us = in.now_us;
@@ -41,6 +44,7 @@ EcuTick::EcuTick(hal::CanBus& bus, EcuExecutive& executive, const can::CanAddres
 void EcuTick::on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept {
   static_cast<void>(now_us);
   pending_overruns_ += skipped_deadlines;
+  overruns_total_ += skipped_deadlines;  // wraps like the CAN signal
 }
 
 platform::TickStatus EcuTick::tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept {
@@ -62,6 +66,7 @@ platform::TickStatus EcuTick::tick(std::uint64_t now_us, std::uint64_t deadline_
     for (int i = 0; i < kJoints; ++i) inputs_.q[i] = v.position_rad_or_m[static_cast<std::size_t>(i)];
   }
   inputs_.overruns_since_last = pending_overruns_;
+  inputs_.overruns_total = overruns_total_;
   pending_overruns_ = 0;
 
   // update
@@ -105,6 +110,15 @@ void EcuTick::write(const EcuOutputs& out) noexcept {
       ++counters_.encode_errors;
     }
     heartbeat_counter_ = can::next_alive_counter(heartbeat_counter_);
+  }
+  if (out.send_status) {
+    std::array<can::Frame, 1> f{};
+    if (usable(can::encode_all<Set::Status>(out.status, status_counter_, addressing_, f))) {
+      send_all(f);
+    } else {
+      ++counters_.encode_errors;
+    }
+    status_counter_ = can::next_alive_counter(status_counter_);
   }
 }
 

@@ -27,6 +27,7 @@ struct EcuInputs {
   bool have_positions = false;      // some sample has arrived since start
   VecN<double, kJoints> q = VecN<double, kJoints>::Zero();  // last sample [rad | m]
   std::uint32_t overruns_since_last = 0;  // releases the loop skipped since the previous period
+  std::uint32_t overruns_total = 0;       // monotonic (wraps at 2^32 like its CAN signal)
 };
 
 // What the executive asks the write phase to send.
@@ -35,6 +36,8 @@ struct EcuOutputs {
   can::CgWrench<double> cg_wrench{};
   bool send_heartbeat = false;
   can::Heartbeat heartbeat{};
+  bool send_status = false;
+  can::ControllerStatus status{};
   bool send_joint_commands = false;  // the placeholder never actuates
   can::JointCommands<double, kJoints> joint_commands{};
 };
@@ -53,7 +56,8 @@ struct EcuExecutive {
 
 // One period of the controller. PLACEHOLDER until the executive lands: it never
 // commands the joints (no actuation); it publishes the boom's static CG wrench at
-// the measured pose at 100 Hz and a heartbeat in state INIT at 10 Hz.
+// the measured pose at 100 Hz, and at 10 Hz a heartbeat in state INIT and the
+// controller status (mode INIT, the loop's overrun count).
 platform::TickStatus executive_step(EcuExecutive& ex, const EcuInputs& in, EcuOutputs& out) noexcept;
 
 struct EcuTickCounters {
@@ -88,7 +92,9 @@ class EcuTick final : public platform::Tick {
   std::uint8_t wrench_counter_ = 0;
   std::uint8_t heartbeat_counter_ = 0;
   std::uint8_t command_counter_ = 0;
+  std::uint8_t status_counter_ = 0;
   std::uint32_t pending_overruns_ = 0;
+  std::uint32_t overruns_total_ = 0;
   EcuTickCounters counters_{};
 };
 

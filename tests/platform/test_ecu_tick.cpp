@@ -47,6 +47,9 @@ struct Rig {
                                hal::CanIdFilter hb;
                                hb.id = can::frame_id(Set::EcuHeartbeat::kSpec, addressing, 0);
                                l.add(hb);
+                               hal::CanIdFilter st;
+                               st.id = can::frame_id(Set::Status::kSpec, addressing, 0);
+                               l.add(st);
                                return l;
                              }()};
   can::RxDispatcher<double, kJoints> monitor_rx{};
@@ -92,11 +95,12 @@ class SensorThenEcu final : public platform::Tick {
     for (std::size_t i = 0; i < n; ++i) rig_.monitor_rx.dispatch(frames_[i], now_us);
     if (rig_.monitor_rx.cg_wrench().poll(now_us) == can::E2EStatus::kOk) ++wrenches;
     if (rig_.monitor_rx.ecu_heartbeat().poll(now_us) == can::E2EStatus::kOk) ++heartbeats;
+    if (rig_.monitor_rx.controller_status().poll(now_us) == can::E2EStatus::kOk) ++statuses;
     if (s == platform::TickStatus::kDegraded) ++degraded;
     return s;
   }
   bool sending = true;
-  std::uint64_t wrenches = 0, heartbeats = 0, degraded = 0;
+  std::uint64_t wrenches = 0, heartbeats = 0, statuses = 0, degraded = 0;
 
  private:
   Rig& rig_;
@@ -135,6 +139,26 @@ TEST(EcuTick, PublishesTheStaticWrenchAndHeartbeatWithoutAllocating) {
   EXPECT_NEAR(w.force_N[0], 0.0, 1.0);
   EXPECT_NEAR(w.force_N[1], 0.0, 1.0);
   EXPECT_EQ(rig->monitor_rx.ecu_heartbeat().value().state, can::NodeState::kInit);  // never actuates
+  EXPECT_NEAR(static_cast<double>(tick.statuses), 1'000.0, 1.0);
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().overrun_count, 0U);
+}
+
+TEST(EcuTick, OverrunsReachTheControllerStatusOnTheBus) {
+  auto rig = std::make_unique<Rig>();
+  std::string error;
+  ASSERT_TRUE(rig->init(error)) << error;
+  SensorThenEcu tick(*rig);
+  rig->tick->on_overrun(2, 0);  // as the loop reports them
+  rig->tick->on_overrun(3, 0);
+  test::FakeTimeSource time;
+  platform::LoopConfig c;
+  c.max_ticks = 300;
+  platform::PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(loop.run(tick, stop), platform::LoopExit::kTickLimit);
+  ASSERT_GE(tick.statuses, 2U);
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().overrun_count, 5U);
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().mode, can::ControllerMode::kInit);
 }
 
 TEST(EcuTick, StaleInputIsReportedAsDegraded) {
