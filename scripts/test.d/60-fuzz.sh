@@ -11,13 +11,14 @@ runs="${BOOMRT_FUZZ_RUNS:-200000}"
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 [ -n "$cxx" ] || { echo "stage: fuzz FAILED: no clang++"; exit 1; }
 build=build/fuzz
-cmake -S tests/fuzz -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j "${BOOMRT_JOBS:-2}"
+cmake -S tests/fuzz -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release >/dev/null \
+  || { echo "stage: fuzz FAILED: configure"; exit 1; }
+cmake --build "$build" -j "${BOOMRT_JOBS:-2}" || { echo "stage: fuzz FAILED: build"; exit 1; }
 seeds="$build/seeds"
 corpus="$build/corpus"
 rm -rf "$seeds" "$corpus" "$build"/crash-* "$build"/leak-* "$build"/timeout-*
 mkdir -p "$seeds" "$corpus"
-"$build/make_seed_corpus" "$seeds"
+"$build/make_seed_corpus" "$seeds" || { echo "stage: fuzz FAILED: seed corpus"; exit 1; }
 log="$build/fuzz.log"
 set +e
 # -seed fixed: the same executions every run. New inputs go to $corpus (a scratch
