@@ -6,7 +6,7 @@
 # Env: BOOMRT_FUZZ_RUNS (default 200000), BOOMRT_ROOT, BOOMRT_JOBS.
 set -euo pipefail
 cd "${BOOMRT_ROOT:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
-scripts/install-deps.sh fuzz
+scripts/install-deps.sh fuzz || { echo "stage: fuzz FAILED: install-deps fuzz"; exit 1; }
 runs="${BOOMRT_FUZZ_RUNS:-200000}"
 cxx="$(command -v clang++ || command -v clang++-14 || true)"
 [ -n "$cxx" ] || { echo "stage: fuzz FAILED: no clang++"; exit 1; }
