@@ -6,6 +6,7 @@
 #include "boomrt/core/boom.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "joint_args.hpp"
 #include "json_writer.hpp"
 #include "machine_loader.hpp"
 
@@ -43,33 +44,9 @@ struct RunDynamics {
     LoadedMachine<N> m;
     if (!load_machine<N>(path, m)) return config::kConfigExitCode;
     VecN<double, N> q, qd, qdd;
-    const char* names[3] = {"q", "qd", "qdd"};
-    VecN<double, N>* dst[3] = {&q, &qd, &qdd};
-    for (int k = 0; k < 3; ++k) {
-      dst[k]->setZero();
-      const auto text = args.value(names[k]);
-      if (!text) continue;
-      std::vector<double> v;
-      std::string error;
-      if (!parse_vector(names[k], *text, N, v, error)) {
-        std::fprintf(stderr, "boomrt dynamics: %s (the machine in %s has %d joints)\n",
-                     error.c_str(), path.c_str(), N);
-        return kUsageExitCode;
-      }
-      for (int i = 0; i < N; ++i) (*dst[k])[i] = v[static_cast<std::size_t>(i)];
-    }
-    bool out_of_limits = false;
-    for (int i = 0; i < N; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (q[i] < m.model.q_min[k] || q[i] > m.model.q_max[k]) {
-        out_of_limits = true;
-        std::fprintf(stderr, "boomrt dynamics: %s: --q entry %d (%s) = %.17g is outside its limits [%.17g, %.17g]\n",
-                     args.has("allow-out-of-limits") ? "warning" : "error", i + 1,
-                     m.config.joint_names[k].c_str(), q[i], m.model.q_min[k], m.model.q_max[k]);
-      }
-    }
-    if (out_of_limits && !args.has("allow-out-of-limits")) {
-      std::fprintf(stderr, "boomrt dynamics: pass --allow-out-of-limits to evaluate anyway\n");
+    if (!read_joint_vector("dynamics", args, "q", m, true, q) ||
+        !read_joint_vector("dynamics", args, "qd", m, false, qd) ||
+        !read_joint_vector("dynamics", args, "qdd", m, false, qdd) || !check_joint_limits("dynamics", args, m, q)) {
       return kUsageExitCode;
     }
 
