@@ -39,6 +39,9 @@ class LoopStatistics {
   std::uint64_t overruns() const noexcept { return overruns_; }
   const DurationHistogram& wake_latency() const noexcept { return wake_latency_; }
   const DurationHistogram& compute() const noexcept { return compute_; }
+  // Walks both histograms (3 percentiles x 2,304 bins each, some microseconds):
+  // call it at telemetry rate, not every tick, and from the loop's own thread (from
+  // inside a tick) or after run() returned -- there is no locking.
   LoopStatsSnapshot snapshot() const noexcept;
 
  private:
