@@ -26,7 +26,7 @@ std::string find_cyclictest() {
 }
 
 std::string cyclictest_command(const std::string& executable, const CyclictestSettings& s) {
-  std::string cmd = executable + " -q -t 1";
+  std::string cmd = executable + " -q -t 1";  // the caller quotes the path for the shell
   cmd += " -i " + std::to_string(s.interval_us);
   cmd += " -l " + std::to_string(s.loops);
   cmd += " -h " + std::to_string(s.histogram_max_us);
@@ -110,10 +110,15 @@ CyclictestResult run_cyclictest(const CyclictestSettings& s) {
     result.error = "cyclictest not installed (Debian package rt-tests)";
     return result;
   }
+  if (exe.find('\'') != std::string::npos) {
+    result.error = "cyclictest path contains a quote: " + exe;
+    return result;
+  }
   result.command = cyclictest_command(exe, s);
-  // The command holds only the found path and numbers; stderr joins stdout so that
-  // a failure's message can be shown.
-  FILE* pipe = ::popen((result.command + " 2>&1").c_str(), "r");
+  // The command holds only the found path (single-quoted) and numbers; stderr joins
+  // stdout so that a failure's message can be shown.
+  const std::string shell = "'" + exe + "'" + result.command.substr(exe.size()) + " 2>&1";
+  FILE* pipe = ::popen(shell.c_str(), "r");
   if (pipe == nullptr) {
     result.error = std::string("cannot start cyclictest: ") + std::strerror(errno);
     return result;

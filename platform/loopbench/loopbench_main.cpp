@@ -33,6 +33,22 @@ void print_row(const char* name, const platform::DistributionSummary& s) {
               s.p999_us, s.max_us);
 }
 
+// Enough JSON string escaping for an error message.
+std::string json_escaped(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 double p99_ratio(const platform::LoopStatsSnapshot& loop, const CyclictestResult& ct) {
   if (!ct.ran || !(ct.latency.p99_us > 0)) return NAN;
   return loop.wake_latency.p99_us / ct.latency.p99_us;
@@ -96,7 +112,7 @@ void print_json(const loopbench::LoopbenchOptions& o, const platform::RealtimeRe
                 ct.latency.max_us, static_cast<unsigned long long>(ct.samples),
                 static_cast<unsigned long long>(ct.overflows));
   } else {
-    std::printf("null");
+    std::printf("null, \"cyclictest_error\": \"%s\"", json_escaped(ct.error).c_str());
   }
   const double ratio = p99_ratio(s, ct);
   if (std::isfinite(ratio)) {
