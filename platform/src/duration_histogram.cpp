@@ -54,34 +54,50 @@ double DurationHistogram::mean_ns() const noexcept {
 }
 
 double DurationHistogram::percentile_ns(double fraction) const noexcept {
-  if (count_ == 0 || !(fraction > 0.0)) return count_ == 0 ? 0.0 : static_cast<double>(min_ns());
-  if (fraction >= 1.0) return static_cast<double>(max_ns_);
-  // Nearest rank: the ceil(fraction * n)-th smallest sample (1-based).
-  double r = std::ceil(fraction * static_cast<double>(count_));
-  std::uint64_t rank = r < 1.0 ? 1 : static_cast<std::uint64_t>(r);
-  if (rank > count_) rank = count_;
+  double out = 0;
+  percentiles_ns(&fraction, &out, 1);
+  return out;
+}
+
+void DurationHistogram::percentiles_ns(const double* fractions, double* out, std::size_t n) const noexcept {
+  const double lo = static_cast<double>(min_ns());
+  const double hi = static_cast<double>(max_ns_);
+  std::size_t k = 0;
+  // Empty histogram, f <= 0 and f >= 1 need no walk.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (count_ == 0) out[i] = 0.0;
+    else if (!(fractions[i] > 0.0)) out[i] = lo;
+    else if (fractions[i] >= 1.0) out[i] = hi;
+  }
+  if (count_ == 0) return;
+  while (k < n && !(fractions[k] > 0.0)) ++k;
   std::uint64_t seen = 0;
-  for (std::size_t b = 0; b < kBins; ++b) {
+  for (std::size_t b = 0; b < kBins && k < n && fractions[k] < 1.0; ++b) {
     seen += bins_[b];
-    if (seen >= rank) {
-      const double mid = static_cast<double>(bin_lower_ns(b)) +
-                         static_cast<double>(bin_width_ns(b) - 1) / 2.0;
-      const double lo = static_cast<double>(min_ns());
-      const double hi = static_cast<double>(max_ns_);
-      return mid < lo ? lo : (mid > hi ? hi : mid);
+    // Nearest rank: the ceil(fraction * n)-th smallest sample (1-based).
+    while (k < n && fractions[k] < 1.0) {
+      const double r = std::ceil(fractions[k] * static_cast<double>(count_));
+      std::uint64_t rank = r < 1.0 ? 1 : static_cast<std::uint64_t>(r);
+      if (rank > count_) rank = count_;
+      if (seen < rank) break;
+      const double mid = static_cast<double>(bin_lower_ns(b)) + static_cast<double>(bin_width_ns(b) - 1) / 2.0;
+      out[k] = mid < lo ? lo : (mid > hi ? hi : mid);
+      ++k;
     }
   }
-  return static_cast<double>(max_ns_);
 }
 
 DistributionSummary DurationHistogram::summary_us() const noexcept {
   DistributionSummary s;
+  const double fractions[3] = {0.50, 0.99, 0.999};
+  double p[3] = {0, 0, 0};
+  percentiles_ns(fractions, p, 3);
   s.count = count_;
   s.min_us = static_cast<double>(min_ns()) / 1000.0;
   s.mean_us = mean_ns() / 1000.0;
-  s.p50_us = percentile_ns(0.50) / 1000.0;
-  s.p99_us = percentile_ns(0.99) / 1000.0;
-  s.p999_us = percentile_ns(0.999) / 1000.0;
+  s.p50_us = p[0] / 1000.0;
+  s.p99_us = p[1] / 1000.0;
+  s.p999_us = p[2] / 1000.0;
   s.max_us = static_cast<double>(max_ns_) / 1000.0;
   return s;
 }

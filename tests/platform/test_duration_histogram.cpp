@@ -73,6 +73,12 @@ TEST(DurationHistogram, PercentilesMatchSortedReferenceWithinHalfABin) {
     for (std::uint64_t x : v) sum += static_cast<double>(x);
     EXPECT_NEAR(h.mean_ns(), sum / static_cast<double>(v.size()), 1e-9 * sum);
     EXPECT_DOUBLE_EQ(h.percentile_ns(1.0), static_cast<double>(v.back()));
+    // One walk for several gives the same as one walk each.
+    const double fr[5] = {0.0, 0.5, 0.99, 0.999, 1.0};
+    double many[5] = {};
+    h.percentiles_ns(fr, many, 5);
+    for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(many[i], h.percentile_ns(fr[i])) << fr[i];
+    EXPECT_DOUBLE_EQ(many[0], static_cast<double>(v.front()));
   }
 }
 

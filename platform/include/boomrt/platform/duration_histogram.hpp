@@ -45,6 +45,8 @@ class DurationHistogram {
   // Nearest-rank percentile, fraction in (0, 1]: the midpoint of the bin holding
   // the ceil(fraction * count)-th smallest sample, clamped to [min, max]. 0 when empty.
   double percentile_ns(double fraction) const noexcept;
+  // Several percentiles in one walk over the bins; fractions ascending.
+  void percentiles_ns(const double* fractions, double* out, std::size_t n) const noexcept;
   DistributionSummary summary_us() const noexcept;
 
   static std::size_t bin_of(std::uint64_t value_ns) noexcept;
