@@ -28,8 +28,8 @@ done
 scripts/install-deps.sh cross
 
 start=$(date +%s)
-cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset" -j "$BOOMRT_JOBS"
+cmake --preset "$preset" >/dev/null || { echo "stage: cross-$preset FAILED: configure"; exit 1; }
+cmake --build --preset "$preset" -j "$BOOMRT_JOBS" || { echo "stage: cross-$preset FAILED: build"; exit 1; }
 built=$(( $(date +%s) - start ))
 
 # Every executable of the build must be a target binary, not a host one.
