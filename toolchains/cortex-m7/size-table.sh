@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Prints the Cortex-M7 size table of docs/targets.md (markdown), measured: the core
 # archive and the test image for each optimisation level, and the image's text split by
-# where it comes from (linker map). Builds into build/cortex-m7/size-<type>.
+# where it comes from (linker map). Semihosting prints on stderr. Builds into build/cortex-m7/size-<type>.
 # usage: toolchains/cortex-m7/size-table.sh [BUILD_TYPE ...]   (default: MinSizeRel RelWithDebInfo Release)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -19,7 +19,7 @@ for t in "${types[@]}"; do
   read -r at ad ab _ < <(arm-none-eabi-size -t "$dir/core/libboomrt_core.a" | awk '/\(TOTALS\)/ {print $1, $2, $3}')
   read -r it id ib _ < <(arm-none-eabi-size "$dir/boomrt-m7-image.elf" | awk 'NR == 2 {print $1, $2, $3}')
   stack="$(qemu-system-arm -M mps2-an500 -nographic -monitor none -serial null \
-           -semihosting-config enable=on,target=native -kernel "$dir/boomrt-m7-image.elf" |
+           -semihosting-config enable=on,target=native -kernel "$dir/boomrt-m7-image.elf" 2>&1 |
            sed -n 's/.*stack used \[bytes\]: \([0-9]*\).*/\1/p')"
   rows+=("| $t (${flag[$t]:-?}) | $at | $ad | $ab | $it | $id | $ib | ${stack:-?} |")
   split="$(python3 - "$dir/boomrt-m7-image.map" <<'PY'
