@@ -8,6 +8,10 @@
 
 #include "boom_bench_states.hpp"
 
+#include <cmath>
+
+#include "boomrt/ecu/executive.hpp"
+
 #if BOOMRT_HAVE_KDL
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
@@ -68,6 +72,50 @@ void run_kdl_rnea(long k_calls) {
 }
 #endif
 
+// The executive's tick in RUN over one of three input sets (different poses,
+// amplitudes, rates and slopes): the per-tick instruction counts of the sets show
+// whether the tick's cost depends on its data.
+void run_tick(long k_calls, int set) {
+  const BoomBench& b = boom_bench();
+  config::MachineConfig<5> cfg;
+  config::ConfigError err;
+  config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err);
+  static truck::TruckModel<double> tm;
+  truck::TruckField field;
+  truck::build_truck(cfg.truck, tm, &field);
+  static ecu::Executive<double, 5> exec;
+  ecu::ExecutiveConfig<double, 5> ecfg;
+  for (int i = 0; i < 5; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ecfg.pd.kp[i] = cfg.control.kp[k];
+    ecfg.pd.kd[i] = cfg.control.kd[k];
+    ecfg.reference.q_min[i] = b.model.q_min[k];
+    ecfg.reference.q_max[i] = b.model.q_max[k];
+  }
+  exec.configure(b.model, tm, ecfg);
+  const double offset[3][5] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
+  const double amp[3] = {0.01, 0.1, 0.3};
+  const double freq[3] = {0.2, 1.0, 2.5};
+  const double slope[3] = {0.0, 0.05, -0.08};
+  ecu::TickInput<double, 5> in;
+  ecu::TickOutput<double, 5> out;
+  in.slope_roll_rad = slope[set];
+  in.slope_pitch_rad = -slope[set];
+  // Start-up ticks (INIT -> RUN) are outside the counted difference: both runs do them.
+  const long warmup = 100;
+  for (long k = 0; k < warmup + k_calls; ++k) {
+    const double t = 1e-3 * static_cast<double>(k);
+    for (int i = 0; i < 5; ++i) in.q_measured[i] = offset[set][i] + amp[set] * std::sin(freq[set] * t + i);
+    in.fresh = control::all_joints<5>();
+    in.now_us = static_cast<std::uint64_t>(k) * 1000U;
+    exec.step(in, out);
+    g_sink = g_sink + out.command.effort[1];
+  }
+}
+void run_tick_a(long k) { run_tick(k, 0); }
+void run_tick_b(long k) { run_tick(k, 1); }
+void run_tick_c(long k) { run_tick(k, 2); }
+
 struct Entry {
   const char* name;
   void (*run)(long);
@@ -77,6 +125,9 @@ const Entry kEntries[] = {
     {"rnea", run_rnea},
     {"mass_matrix", run_mass_matrix},
     {"forward_dynamics", run_forward_dynamics},
+    {"tick_a", run_tick_a},
+    {"tick_b", run_tick_b},
+    {"tick_c", run_tick_c},
 #if BOOMRT_HAVE_KDL
     {"kdl_rnea", run_kdl_rnea},
 #endif

@@ -4,6 +4,7 @@
 // or one that accelerates, brakes or corners sets the other members.
 #include <cmath>
 
+#include "boomrt/core/sincos.hpp"
 #include "boomrt/core/types.hpp"
 
 namespace boomrt {
@@ -28,11 +29,12 @@ struct BaseMotion {
 // the level, with the boom mounted at `mount_yaw_rad` about truck z.
 template <typename S>
 Vec3<S> gravity_in_frame0(S gravity, S roll_rad, S pitch_rad, S mount_yaw_rad) {
-  const S sr = std::sin(roll_rad), cr = std::cos(roll_rad);
-  const S sp = std::sin(pitch_rad), cp = std::cos(pitch_rad);
+  S sr, cr, sp, cp, sy, cy;  // boomrt's sin_cos: the same cost for every angle
+  sin_cos(roll_rad, sr, cr);
+  sin_cos(pitch_rad, sp, cp);
+  sin_cos(mount_yaw_rad, sy, cy);
   // Truck axes: g_truck = Rx(roll)^T Ry(pitch)^T [0, 0, -g].
   const Vec3<S> g_truck(gravity * sp, -gravity * sr * cp, -gravity * cr * cp);
-  const S sy = std::sin(mount_yaw_rad), cy = std::cos(mount_yaw_rad);
   // Frame 0 axes: Rz(yaw)^T g_truck.
   return Vec3<S>(cy * g_truck.x() + sy * g_truck.y(), -sy * g_truck.x() + cy * g_truck.y(),
                  g_truck.z());

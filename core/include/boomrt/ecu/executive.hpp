@@ -49,7 +49,7 @@ struct ExecutiveConfig {
   VecN<S, N> effort_max = VecN<S, N>::Constant(S(2.0e5));  // [N m] or [N]
   control::EstimatorConfig<S, N> estimator{};
   control::ReferenceLimits<S, N> reference{};
-  control::EnvelopeConfig<S> envelope{};
+  control::EnvelopeConfig<S> envelope{};  // margins: centre of pressure inside the wheel polygon [m]
   control::FaultConfig fault{};
   truck::StabilityThresholds<S> stability{};
   S envelope_lookahead_s = S(0.5);  // how far ahead the operator's motion is predicted
@@ -116,8 +116,8 @@ struct TickOutput {
   Wrench<S> cg_wrench{};
   truck::WheelLoads<S> wheel_loads{};
   truck::Stability<S> stability{};
-  S margin = S(0);                // quasi-static min load ratio now
-  S margin_predicted = S(0);      // at the operator's predicted pose
+  S margin = S(0);                // centre-of-pressure margin in the wheel polygon now [m]
+  S margin_predicted = S(0);      // the same at the operator's predicted pose [m]
   ExecutiveCounters counters{};
 };
 
@@ -210,25 +210,23 @@ class Executive {
     truck::TruckInputs<S> tin;
     tin.cg_wrench = out.cg_wrench;
     tin.gravity_mps2 = g_truck;
-    const truck::TruckAssessment<S> now = truck::assess_truck(truck, tin, config_.stability);
     if (seed_truck_ || (out.fault.entered && out.fault.previous == control::SystemState::kInit)) {
-      // Start the ride model at rest under the boom as it is now, not with a jump.
-      truck_data_.state = now.equilibrium;
+      // Start the ride model at rest under the boom as it is now, not with a jump
+      // (a quasi-static solve, on these ticks only).
+      truck_data_.state = truck::assess_truck(truck, tin, config_.stability).equilibrium;
       seed_truck_ = false;
     }
     if (truck::truck_step(truck, truck_data_, tin, dt) != truck::StepStatus::kOk) ++counters_.truck_rejected_steps;
     out.wheel_loads = truck_data_.loads;
     out.stability = truck::evaluate_stability(truck, truck_data_.loads, out.cg_wrench, g_truck, config_.stability);
 
-    // 6. Envelope: quasi-static margin now and at the pose the operator's motion
-    //    reaches after the lookahead; slows or refuses margin-reducing motion.
+    // 6. Envelope: the centre-of-pressure margin [m] now and at the pose the
+    //    operator's motion reaches after the lookahead; slows or refuses
+    //    margin-reducing motion.
     const VecN<S, N> q_pred = reference_.current().q + config_.envelope_lookahead_s * reference_.path_qd();
-    truck::TruckInputs<S> pin;
-    pin.gravity_mps2 = g_truck;
-    pin.cg_wrench = truck::held_boom_cg_wrench(boom, data_, q_pred, g_truck);
-    const truck::TruckAssessment<S> pred = truck::assess_truck(truck, pin, config_.stability);
-    out.margin = margin_of(now);
-    out.margin_predicted = margin_of(pred);
+    const Wrench<S> pred_wrench = truck::held_boom_cg_wrench(boom, data_, q_pred, g_truck);
+    out.margin = truck::applied_cop_margin(truck, out.cg_wrench, g_truck);
+    out.margin_predicted = truck::applied_cop_margin(truck, pred_wrench, g_truck);
     out.envelope = envelope_.limit(reference_.path_qd(), out.margin, out.margin_predicted);
     if (out.envelope.velocity_scale < S(1)) ++counters_.envelope_limited_ticks;
     if (out.envelope.reason == control::EnvelopeReason::kMarginInvalid && run) {
@@ -275,10 +273,6 @@ class Executive {
   const control::EffortCounters& effort_counters() const { return effort_counters_; }
 
  private:
-  static S margin_of(const truck::TruckAssessment<S>& a) {
-    return a.status == truck::QuasiStaticStatus::kOk ? a.stability.min_load_ratio : S(0);
-  }
-
   VecN<S, N> track_effort(const control::ReferenceSample<S, N>& r, const control::JointState<S, N>& x,
                           const VecN<S, N>& g, const BaseMotion<S>& base) {
     switch (config_.controller) {

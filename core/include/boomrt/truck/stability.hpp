@@ -101,6 +101,21 @@ S pseudo_angle(S y, S x) {
   return y >= S(0) ? S(2) - r : S(-2) - r;
 }
 
+// Signed distance of a point (truck axes, ground plane) inside the wheel polygon:
+// the minimum over the edges, positive inside; `edge` gets the nearest one.
+template <typename S>
+S polygon_margin(const TruckModel<S>& m, S x_m, S y_m, Edge& edge) {
+  S margin = std::numeric_limits<S>::max();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const S d = m.edge_normal_x[e] * x_m + m.edge_normal_y[e] * y_m - m.edge_offset_m[e];
+    if (d < margin) {
+      margin = d;
+      edge = static_cast<Edge>(e);
+    }
+  }
+  return margin;
+}
+
 template <typename S>
 void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_m, S cop_y_m,
                     bool cop_valid, const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
@@ -117,14 +132,7 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
   // (b) centre of pressure margin.
   st.cop_x_m = cop_x_m;
   st.cop_y_m = cop_y_m;
-  st.cop_margin_m = std::numeric_limits<S>::max();
-  for (std::size_t e = 0; e < kEdges; ++e) {
-    const S d = m.edge_normal_x[e] * cop_x_m + m.edge_normal_y[e] * cop_y_m - m.edge_offset_m[e];
-    if (d < st.cop_margin_m) {
-      st.cop_margin_m = d;
-      st.cop_edge = static_cast<Edge>(e);
-    }
-  }
+  st.cop_margin_m = polygon_margin(m, cop_x_m, cop_y_m, st.cop_edge);
   if (!cop_valid) {
     // Nothing pushes the truck onto the ground: no centre of pressure exists.
     st.cop_margin_m = -std::numeric_limits<S>::max();
@@ -201,6 +209,18 @@ bool applied_centre_of_pressure(const TruckModel<S>& m, const Wrench<S>& w,
 
 // Stability of the present tick from measured or simulated wheel loads (the CoP
 // is the loads' own), with the CG wrench and gravity of the same tick.
+// How far inside the wheel polygon the centre of pressure of a wrench's ground
+// reaction lies [m], from the wrench alone (no load solve): the cheap margin the
+// envelope protection evaluates twice per tick. The lowest finite value when
+// nothing presses the truck onto the ground.
+template <typename S>
+S applied_cop_margin(const TruckModel<S>& m, const Wrench<S>& w, const Vec3<S>& gravity_mps2) {
+  S x = S(0), y = S(0), total = S(0);
+  if (!applied_centre_of_pressure(m, w, gravity_mps2, x, y, total)) return -std::numeric_limits<S>::max();
+  Edge edge = Edge::kNone;
+  return detail::polygon_margin(m, x, y, edge);
+}
+
 template <typename S>
 Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loads,
                                 const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,

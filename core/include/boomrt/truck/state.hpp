@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "boomrt/core/sincos.hpp"
 #include "boomrt/core/types.hpp"
 #include "boomrt/truck/corner.hpp"
 #include "boomrt/truck/model.hpp"
@@ -46,8 +47,9 @@ struct WheelLoads {
 // gravity_in_frame0() in core/base_motion.hpp.
 template <typename S>
 Vec3<S> gravity_in_truck(S gravity_mps2, S roll_rad, S pitch_rad) {
-  const S sr = std::sin(roll_rad), cr = std::cos(roll_rad);
-  const S sp = std::sin(pitch_rad), cp = std::cos(pitch_rad);
+  S sr, cr, sp, cp;  // boomrt's sin_cos: the same cost for every angle
+  sin_cos(roll_rad, sr, cr);
+  sin_cos(pitch_rad, sp, cp);
   return Vec3<S>(gravity_mps2 * sp, -gravity_mps2 * sr * cp, -gravity_mps2 * cr * cp);
 }
 

@@ -1,0 +1,48 @@
+// One tick of the ECU executive (estimator, fault machine, RNE wrench, truck step
+// and stability, envelope with two quasi-static solves, reference, control law,
+// saturation) on the default 5-joint boom, in RUN with a moving boom.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "boom_bench_states.hpp"
+#include "boomrt/ecu/executive.hpp"
+
+namespace boomrt::bench {
+namespace {
+
+void BM_boomrt_tick(benchmark::State& state) {
+  const BoomBench& b = boom_bench();
+  config::MachineConfig<5> cfg;
+  config::ConfigError err;
+  config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err);
+  truck::TruckModel<double> tm;
+  truck::TruckField field;
+  truck::build_truck(cfg.truck, tm, &field);
+  ecu::ExecutiveConfig<double, 5> ecfg;
+  for (int i = 0; i < 5; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    ecfg.pd.kp[i] = cfg.control.kp[k];
+    ecfg.pd.kd[i] = cfg.control.kd[k];
+    ecfg.reference.q_min[i] = b.model.q_min[k];
+    ecfg.reference.q_max[i] = b.model.q_max[k];
+  }
+  ecu::Executive<double, 5> exec;
+  exec.configure(b.model, tm, ecfg);
+  ecu::TickInput<double, 5> in;
+  ecu::TickOutput<double, 5> out;
+  std::uint64_t k = 0;
+  for (auto _ : state) {
+    const double t = 1e-3 * static_cast<double>(k);
+    for (int i = 0; i < 5; ++i) in.q_measured[i] = 0.5 + 0.1 * std::sin(t + i);
+    in.fresh = control::all_joints<5>();
+    in.now_us = k * 1000U;
+    exec.step(in, out);
+    benchmark::DoNotOptimize(out.command.effort);
+    ++k;
+  }
+}
+BENCHMARK(BM_boomrt_tick);
+
+}  // namespace
+}  // namespace boomrt::bench
