@@ -1,6 +1,7 @@
 #pragma once
 // Runs the boomrt tool as a user would and captures what it prints.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -26,21 +27,28 @@ inline std::string read_file(const std::string& path) {
 }
 
 // Runs `boomrt ARGS` (ARGS already shell-quoted by the caller where needed).
+// Files unique to this process and call: ctest runs the test cases in parallel.
+inline std::string unique_temp(const std::string& name) {
+  static int calls = 0;
+  return ::testing::TempDir() + "/boomrt_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + "_" + name;
+}
+
 inline CliResult run_cli(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  const std::string out_path = dir + "/boomrt_cli_stdout.txt";
-  const std::string err_path = dir + "/boomrt_cli_stderr.txt";
+  const std::string out_path = unique_temp("stdout.txt");
+  const std::string err_path = unique_temp("stderr.txt");
   const std::string cmd = std::string("'") + BOOMRT_CLI + "' " + args + " >'" + out_path + "' 2>'" + err_path + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.out = read_file(out_path);
   r.err = read_file(err_path);
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
   return r;
 }
 
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = unique_temp(name);
   std::ofstream(path) << text;
   return path;
 }

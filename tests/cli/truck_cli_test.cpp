@@ -184,7 +184,7 @@ TEST(EnvelopeCli, SweepsAFullTurnSymmetrically) {
 
 TEST(EnvelopeCli, PlotsAPng) {
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
-  const std::string png = ::testing::TempDir() + "/envelope_test.png";
+  const std::string png = unique_temp("envelope_test.png");
   std::remove(png.c_str());
   const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 10 --plot '" + png + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
