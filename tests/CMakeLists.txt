@@ -23,7 +23,11 @@ function(boomrt_add_gtest name)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests flattens a list of labels, so the labels travel as one
+  # joined label ("unit-slow"): ctest -L and -LE match label regexes, so -L unit and
+  # -LE slow both still select it.
+  list(JOIN labels "-" label)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # BOOMRT_TEST_AREAS (e.g. "core;cli") limits the build to some areas; empty = all.

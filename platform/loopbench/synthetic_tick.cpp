@@ -27,6 +27,19 @@ bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double perio
     return false;
   }
   period_s_ = period_s;
+  truck::TruckField field = truck::TruckField::kNone;
+  if (truck::build_truck(cfg.truck, truck_, &field) != truck::BuildStatus::kOk) {
+    error = std::string("truck model: ") + truck::truck_field_key(field);
+    return false;
+  }
+  ecu::ExecutiveConfig<double, kJoints> ecfg = ecu::executive_config_for(model_, cfg.control.kp, cfg.control.kd);
+  ecfg.dt_s = period_s;
+  ecfg.stability = cfg.stability;
+  const ecu::ExecutiveConfigError e = executive_.configure(model_, truck_, ecfg);
+  if (e != ecu::ExecutiveConfigError::kOk) {
+    error = std::string("executive: ") + ecu::to_string(e);
+    return false;
+  }
   // Each joint sweeps 40 % of its range around the middle at its own frequency
   // (0.13 .. 0.53 Hz), so the inputs vary on every tick without repeating soon.
   for (std::size_t i = 0; i < static_cast<std::size_t>(kJoints); ++i) {
@@ -90,7 +103,9 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
   ecu_->receive(rx_frames_, n);
   for (std::size_t i = 0; i < n; ++i) ecu_rx_.dispatch(rx_frames_[i], now_us);
   VecN<double, kJoints> q = q_true;
+  exec_in_.fresh = 0;
   if (ecu_rx_.joint_positions().poll(now_us) == can::E2EStatus::kOk) {
+    exec_in_.fresh = control::all_joints<kJoints>();
     ++counters_.samples_decoded;
     const auto& got = ecu_rx_.joint_positions().value();
     for (int i = 0; i < kJoints; ++i) {
@@ -104,11 +119,15 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
     ++counters_.samples_missing;
     degraded = true;
   }
-  const VecN<double, kJoints>& tau = rnea(model_, data_, q, qd, qdd);
-  const Wrench<double> mount = mount_wrench(data_);
-  const Wrench<double> cg = cg_wrench(model_, mount);
-  const MatN<double, kJoints>& m = mass_matrix(model_, mass_data_, q);
-  checksum_ += tau.sum() + cg.force_N.sum() + cg.moment_Nm.sum() + m.trace();
+  // The ECU's whole tick: estimator, fault machine, RNE wrench, truck step and
+  // stability, envelope-limited reference, control law, saturation.
+  static_cast<void>(qd);
+  static_cast<void>(qdd);
+  exec_in_.now_us = now_us;
+  exec_in_.q_measured = q;
+  executive_.step(exec_in_, exec_out_);
+  const Wrench<double>& cg = exec_out_.cg_wrench;
+  checksum_ += exec_out_.command.effort.sum() + cg.force_N.sum() + cg.moment_Nm.sum();
 
   // ECU -> bus: the CG wrench, two frames; the monitor decodes and compares.
   can::CgWrench<double> wrench;

@@ -8,6 +8,7 @@
 //   monitor node: receives and decodes the CG wrench (the round trip's far end)
 // Decoded values are checked against what was sent; a mismatch or a missing sample
 // makes the tick kDegraded and is counted. No heap after init().
+#include "boomrt/ecu/executive.hpp"
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -53,8 +54,10 @@ class SyntheticTick final : public platform::Tick {
                   VecN<double, kJoints>& qdd) const noexcept;
 
   Model<double, kJoints> model_{};
-  Data<double, kJoints> data_{};
-  Data<double, kJoints> mass_data_{};
+  truck::TruckModel<double> truck_{};
+  ecu::Executive<double, kJoints> executive_{};
+  ecu::TickInput<double, kJoints> exec_in_{};
+  ecu::TickOutput<double, kJoints> exec_out_{};
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
 

@@ -19,14 +19,7 @@ void BM_boomrt_tick(benchmark::State& state) {
   truck::TruckModel<double> tm;
   truck::TruckField field;
   truck::build_truck(cfg.truck, tm, &field);
-  ecu::ExecutiveConfig<double, 5> ecfg;
-  for (int i = 0; i < 5; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    ecfg.pd.kp[i] = cfg.control.kp[k];
-    ecfg.pd.kd[i] = cfg.control.kd[k];
-    ecfg.reference.q_min[i] = b.model.q_min[k];
-    ecfg.reference.q_max[i] = b.model.q_max[k];
-  }
+  const ecu::ExecutiveConfig<double, 5> ecfg = ecu::executive_config_for(b.model, cfg.control.kp, cfg.control.kd);
   ecu::Executive<double, 5> exec;
   exec.configure(b.model, tm, ecfg);
   ecu::TickInput<double, 5> in;

@@ -36,7 +36,8 @@ inline std::string unique_temp(const std::string& name) {
 inline CliResult run_cli(const std::string& args) {
   const std::string out_path = unique_temp("stdout.txt");
   const std::string err_path = unique_temp("stderr.txt");
-  const std::string cmd = std::string("'") + BOOMRT_CLI + "' " + args + " >'" + out_path + "' 2>'" + err_path + "' </dev/null";
+  // BOOMRT_CLI_LAUNCHER runs the tool under the cross build's emulator (qemu-user).
+  const std::string cmd = std::string(BOOMRT_CLI_LAUNCHER) + "'" + BOOMRT_CLI + "' " + args + " >'" + out_path + "' 2>'" + err_path + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -12,7 +12,7 @@ boomrt_add_gtest(boomrt_control_loop_tests
   SOURCES
     test_closed_loop.cpp
     test_control_no_alloc.cpp
-  LABELS unit)
+  LABELS unit slow)  # minutes under ASan at -O0: the debug-asan preset skips label slow
 
 # Not a test: one control tick for instruction counting under callgrind (docs/control.md).
 add_executable(boomrt-control-callcount control_callcount.cpp)

@@ -37,16 +37,8 @@ struct Rig {
     EXPECT_TRUE(build_model(cfg.boom, boom).ok());
     truck::TruckField f;
     EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
+    ecfg = ecu::executive_config_for(boom, cfg.control.kp, cfg.control.kd);
     ecfg.controller = kind;
-    for (int i = 0; i < 5; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      ecfg.pd.kp[i] = cfg.control.kp[k];
-      ecfg.pd.kd[i] = cfg.control.kd[k];
-      ecfg.reference.q_min[i] = boom.q_min[k];
-      ecfg.reference.q_max[i] = boom.q_max[k];
-      ecfg.reference.qd_max[i] = boom.type[k] == JointType::kPrismatic ? 0.2 : 0.5;
-      ecfg.reference.qdd_max[i] = boom.type[k] == JointType::kPrismatic ? 0.4 : 1.0;
-    }
     // The paper's Kd on the default light joints (extension 299 kg, bucket about
     // 150 kg m^2 with its payload) puts a closed-loop pole near Kd / inertia ~ 100-300 1/s,
     // which a 1 kHz loop on an estimated velocity turns into a limit cycle. These rigs

@@ -84,14 +84,7 @@ void run_tick(long k_calls, int set) {
   truck::TruckField field;
   truck::build_truck(cfg.truck, tm, &field);
   static ecu::Executive<double, 5> exec;
-  ecu::ExecutiveConfig<double, 5> ecfg;
-  for (int i = 0; i < 5; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    ecfg.pd.kp[i] = cfg.control.kp[k];
-    ecfg.pd.kd[i] = cfg.control.kd[k];
-    ecfg.reference.q_min[i] = b.model.q_min[k];
-    ecfg.reference.q_max[i] = b.model.q_max[k];
-  }
+  const ecu::ExecutiveConfig<double, 5> ecfg = ecu::executive_config_for(b.model, cfg.control.kp, cfg.control.kd);
   exec.configure(b.model, tm, ecfg);
   const double offset[3][5] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
   const double amp[3] = {0.01, 0.1, 0.3};

@@ -12,6 +12,8 @@
 //
 // The I/O around it (CAN frames in and out, the periodic timer) lives outside
 // core/: see ecu/can_io.hpp and platform/.
+#include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "boomrt/control/default_gains.hpp"
@@ -54,6 +56,27 @@ struct ExecutiveConfig {
   truck::StabilityThresholds<S> stability{};
   S envelope_lookahead_s = S(0.5);  // how far ahead the operator's motion is predicted
 };
+
+// A configuration for `boom` with the given PD gains: reference limits from the
+// joint limits, with rate limits of 0.5 rad/s and 1 rad/s^2 (0.2 m/s and 0.4 m/s^2
+// for prismatic joints); everything else at its default.
+template <typename S, int N, std::size_t M>
+ExecutiveConfig<S, N> executive_config_for(const Model<S, N>& boom, const std::array<S, M>& kp,
+                                           const std::array<S, M>& kd) {
+  static_assert(M == static_cast<std::size_t>(N), "one gain per joint");
+  ExecutiveConfig<S, N> c;
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const bool prismatic = boom.type[k] == JointType::kPrismatic;
+    c.pd.kp[i] = kp[k];
+    c.pd.kd[i] = kd[k];
+    c.reference.q_min[i] = boom.q_min[k];
+    c.reference.q_max[i] = boom.q_max[k];
+    c.reference.qd_max[i] = prismatic ? S(0.2) : S(0.5);
+    c.reference.qdd_max[i] = prismatic ? S(0.4) : S(1);
+  }
+  return c;
+}
 
 enum class ExecutiveConfigError : std::uint8_t {
   kOk,
