@@ -10,6 +10,7 @@
 
 #include "boomrt/config/machine_config.hpp"
 #include "boomrt/core/boom.hpp"
+#include "json_fields.hpp"
 #include "run_cli.hpp"
 
 namespace boomrt::test {
@@ -17,23 +18,6 @@ namespace {
 
 const std::string kConfig = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
 const std::string kPaper = std::string(BOOMRT_SOURCE_DIR) + "/config/paper_4joint.toml";
-
-// The numbers of the JSON array under "key" (the first match of "key":[...]).
-std::vector<double> json_array(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":\\[([^\\]]*)\\]");
-  std::smatch m;
-  std::vector<double> out;
-  if (!std::regex_search(json, m, re)) return out;
-  const std::string body = m[1];
-  std::size_t start = 0;
-  while (start < body.size()) {
-    std::size_t comma = body.find(',', start);
-    if (comma == std::string::npos) comma = body.size();
-    out.push_back(std::strtod(body.substr(start, comma - start).c_str(), nullptr));
-    start = comma + 1;
-  }
-  return out;
-}
 
 template <int N>
 Model<double, N> load(const std::string& path) {

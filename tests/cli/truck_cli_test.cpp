@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "json_fields.hpp"
 #include "run_cli.hpp"
 
 namespace boomrt::test {
@@ -31,23 +32,6 @@ std::string json_text(const std::string& json, const std::string& key) {
   std::smatch m;
   EXPECT_TRUE(std::regex_search(json, m, re)) << key << " in " << json;
   return m.empty() ? "" : m[1].str();
-}
-
-std::vector<double> json_array(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":\\[([^\\]]*)\\]");
-  std::smatch m;
-  std::vector<double> out;
-  if (!std::regex_search(json, m, re)) return out;
-  const std::string body = m[1];
-  std::size_t start = 0;
-  while (start < body.size()) {
-    std::size_t comma = body.find(',', start);
-    if (comma == std::string::npos) comma = body.size();
-    const std::string item = body.substr(start, comma - start);
-    out.push_back(item == "true" ? 1.0 : item == "false" ? 0.0 : std::strtod(item.c_str(), nullptr));
-    start = comma + 1;
-  }
-  return out;
 }
 
 struct Loads {
