@@ -23,11 +23,12 @@ TEST(JointControl, PaperPdSignCorrected) {
   const Vec4 q(0.0, 0.261799, 0.1, -0.05);
   const Vec4 qd(0.2, 0.0, -0.1, 0.0);
   const Vec4 tau = pd_effort(g, q_ref, kZero, q, qd);
-  // tau = Kp (q_ref - q) - Kd qd, joint by joint.
-  EXPECT_DOUBLE_EQ(tau[0], 95000 * 1.0472 - 85500 * 0.2);
-  EXPECT_DOUBLE_EQ(tau[1], 0.0);
-  EXPECT_DOUBLE_EQ(tau[2], 62000 * -0.1 - 66000 * -0.1);
-  EXPECT_DOUBLE_EQ(tau[3], 37000 * 0.05);
+  // tau = Kp (q_ref - q) - Kd qd, joint by joint (to rounding: targets with fused
+  // multiply-add, such as aarch64, round the sums differently).
+  EXPECT_NEAR(tau[0], 95000 * 1.0472 - 85500 * 0.2, 1e-9);
+  EXPECT_NEAR(tau[1], 0.0, 1e-9);
+  EXPECT_NEAR(tau[2], 62000 * -0.1 - 66000 * -0.1, 1e-9);
+  EXPECT_NEAR(tau[3], 37000 * 0.05, 1e-9);
   // Positive error drives positive effort (the paper's eq 55 had it reversed).
   EXPECT_GT(pd_effort(g, Vec4(Vec4::Constant(0.1)), kZero, kZero, kZero).minCoeff(), 0.0);
   const Vec4 grav(1.0, -2.0, 3.0, -4.0);
