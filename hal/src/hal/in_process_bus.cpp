@@ -1,4 +1,5 @@
 #include "boomrt/hal/in_process_bus.hpp"
+#include "boomrt/hal/rx_sorting.hpp"
 
 namespace boomrt::hal {
 
@@ -82,20 +83,7 @@ CanStatus InProcessNode::receive(FrameSpan out, std::size_t& count) noexcept {
     const can::Frame frame = rx_ring_[rx_head_];
     rx_head_ = (rx_head_ + 1U) % kRxDepth;
     --rx_size_;
-    switch (classify(filters_, frame)) {
-      case RxClass::kAccept:
-        switch (merge_newest(out, count, frame)) {
-          case MergeResult::kInserted: ++counters_.rx_frames; break;
-          case MergeResult::kReplaced: ++counters_.rx_frames; ++counters_.rx_superseded; break;
-          case MergeResult::kNoRoom: ++counters_.rx_buffer_full; break;
-        }
-        break;
-      case RxClass::kError: count_error_frame(frame, counters_, bus_off_); break;
-      case RxClass::kForeign: ++counters_.rx_foreign; break;
-      case RxClass::kWrongDlc: ++counters_.rx_wrong_dlc; break;
-      case RxClass::kRemote: ++counters_.rx_remote; break;
-      case RxClass::kMalformed: ++counters_.rx_malformed; break;
-    }
+    sort_received(filters_, frame, out, count, counters_, bus_off_);
   }
   if (!bus_.link_up()) return CanStatus::kLinkDown;
   return CanStatus::kOk;

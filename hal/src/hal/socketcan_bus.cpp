@@ -1,4 +1,5 @@
 #include "boomrt/hal/socketcan_bus.hpp"
+#include "boomrt/hal/rx_sorting.hpp"
 
 #include <errno.h>
 #include <linux/can.h>
@@ -304,20 +305,7 @@ CanStatus SocketCanBus::receive(FrameSpan out, std::size_t& count) noexcept {
     }
     can::Frame frame = from_kernel(cf);
     frame.timestamp_us = stamp_us > 0 ? static_cast<std::uint64_t>(stamp_us) : clock_.now_us();
-    switch (classify(config_.filters, frame)) {
-      case RxClass::kAccept:
-        switch (merge_newest(out, count, frame)) {
-          case MergeResult::kInserted: ++counters_.rx_frames; break;
-          case MergeResult::kReplaced: ++counters_.rx_frames; ++counters_.rx_superseded; break;
-          case MergeResult::kNoRoom: ++counters_.rx_buffer_full; break;
-        }
-        break;
-      case RxClass::kError: count_error_frame(frame, counters_, bus_off_); break;
-      case RxClass::kForeign: ++counters_.rx_foreign; break;
-      case RxClass::kWrongDlc: ++counters_.rx_wrong_dlc; break;
-      case RxClass::kRemote: ++counters_.rx_remote; break;
-      case RxClass::kMalformed: ++counters_.rx_malformed; break;
-    }
+    sort_received(config_.filters, frame, out, count, counters_, bus_off_);
   }
   ++counters_.rx_drain_limit;
   return CanStatus::kOk;
