@@ -9,6 +9,7 @@ namespace {
 using namespace boomrt::can;
 using Positions = JointPositionsMessage<double, 5>;
 using Commands = JointCommandsMessage<double, 5>;
+using SetPoints = SetPointMessage<double, 5>;
 
 const char* const kJointNames[5] = {"Turntable", "LowerBoom", "UpperBoom", "Extension", "Bucket"};
 const char* const kWheelNames[4] = {"FL", "FR", "RL", "RR"};
@@ -116,6 +117,44 @@ std::map<std::string, MessageBinding> make_dbc_bindings() {
       bind([](const AllValues& v) { return double(v.status.overrun_count); },
            [](AllValues& v, double x) { v.status.overrun_count = static_cast<std::uint32_t>(std::llround(x)); });
   out["ControllerStatus"] = cs;
+
+  MessageBinding es = message<EnvelopeStatusMessage<double>>(&AllValues::envelope, 0);
+  es.signals["EnvelopeReason"] =
+      bind([](const AllValues& v) { return double(static_cast<int>(v.envelope.reason)); },
+           [](AllValues& v, double x) { v.envelope.reason = static_cast<EnvelopeState>(std::lround(x)); });
+  es.signals["SetPointRefused"] = bind([](const AllValues& v) { return v.envelope.set_point_refused ? 1.0 : 0.0; },
+                                       [](AllValues& v, double x) { v.envelope.set_point_refused = x > 0.5; });
+  es.signals["SetPointSequence"] =
+      bind([](const AllValues& v) { return double(v.envelope.set_point_sequence); },
+           [](AllValues& v, double x) { v.envelope.set_point_sequence = static_cast<std::uint8_t>(std::lround(x)); });
+  es.signals["VelocityScale"] = bind([](const AllValues& v) { return v.envelope.velocity_scale; },
+                                     [](AllValues& v, double x) { v.envelope.velocity_scale = x; });
+  es.signals["Margin"] = bind([](const AllValues& v) { return v.envelope.margin_m; },
+                              [](AllValues& v, double x) { v.envelope.margin_m = x; });
+  es.signals["PredictedMargin"] = bind([](const AllValues& v) { return v.envelope.margin_predicted_m; },
+                                       [](AllValues& v, double x) { v.envelope.margin_predicted_m = x; });
+  out["EnvelopeStatus"] = es;
+
+  MessageBinding sp0 = message<SetPoints>(&AllValues::set_point, 0);
+  sp0.signals["ResetRequest"] = bind([](const AllValues& v) { return v.set_point.reset_request ? 1.0 : 0.0; },
+                                     [](AllValues& v, double x) { v.set_point.reset_request = x > 0.5; });
+  sp0.signals["MoveTime"] = bind([](const AllValues& v) { return v.set_point.move_time_s; },
+                                 [](AllValues& v, double x) { v.set_point.move_time_s = x; });
+  sp0.signals["Sequence"] =
+      bind([](const AllValues& v) { return double(v.set_point.sequence); },
+           [](AllValues& v, double x) { v.set_point.sequence = static_cast<std::uint8_t>(std::lround(x)); });
+  out["SetPoint0"] = sp0;
+  for (unsigned k = 1; k < SetPoints::kSpec.frames; ++k) {
+    MessageBinding sp = message<SetPoints>(&AllValues::set_point, k);
+    for (unsigned slot = 0; slot < 2; ++slot) {
+      const unsigned j = 2 * (k - 1) + slot;
+      if (j >= 5) break;
+      sp.signals[std::string(kJointNames[j]) + "Target"] =
+          bind([j](const AllValues& v) { return v.set_point.position_rad_or_m[j]; },
+               [j](AllValues& v, double x) { v.set_point.position_rad_or_m[j] = x; });
+    }
+    out["SetPoint" + std::to_string(k)] = sp;
+  }
 
   MessageBinding eh = message<EcuHeartbeatMessage>(&AllValues::ecu_heartbeat, 0);
   add_heartbeat(eh, &AllValues::ecu_heartbeat);

@@ -19,6 +19,8 @@ struct AllValues {
   can::ControllerStatus status;
   can::Heartbeat ecu_heartbeat;
   can::Heartbeat boom_heartbeat;
+  can::EnvelopeStatus<double> envelope;
+  can::SetPoint<double, 5> set_point;
 };
 
 struct SignalBinding {

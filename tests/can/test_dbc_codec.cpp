@@ -28,7 +28,7 @@ const dbc::Database& database() {
     std::string error;
     const bool ok = dbc::parse_file(std::string(BOOMRT_SOURCE_DIR) + "/config/boomrt.dbc", db, error);
     EXPECT_TRUE(ok) << error;
-    EXPECT_EQ(db.messages.size(), 13U) << "N = 5: 3 + 3 joint frames, 7 others";
+    EXPECT_EQ(db.messages.size(), 18U) << "N = 5: 3 + 3 joint frames, 4 set-point frames, 8 others";
     loaded = true;
   }
   return db;
@@ -59,7 +59,7 @@ std::int64_t random_raw(const dbc::Signal& s, std::mt19937_64& rng) {
 TEST(DbcCodec, DbcDescribesExactlyTheCppMessageSet) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   ASSERT_EQ(db.messages.size(), bindings.size());
   std::set<std::uint32_t> ids;
   for (const auto& m : db.messages) {
@@ -76,8 +76,10 @@ TEST(DbcCodec, DbcDescribesExactlyTheCppMessageSet) {
     // J1939 layout of the id: proprietary B, source address of the sender node.
     const J1939Id id = parse_id(m.id29());
     EXPECT_EQ(id.pdu_format(), 0xFF);
-    EXPECT_EQ(id.source_address, m.sender == "ECU" ? CanAddressing{}.ecu_source_address
-                                                    : CanAddressing{}.boom_sensor_source_address);
+    const CanAddressing a{};
+    EXPECT_EQ(id.source_address, m.sender == "ECU"        ? a.ecu_source_address
+                                 : m.sender == "OPERATOR" ? a.operator_source_address
+                                                          : a.boom_sensor_source_address);
     const dbc::Signal* crc = m.signal("CRC");
     const dbc::Signal* counter = m.signal("AliveCounter");
     ASSERT_NE(crc, nullptr);
@@ -125,7 +127,7 @@ TEST(DbcCodec, DbcDescribesExactlyTheCppMessageSet) {
 TEST(DbcCodec, EncoderPutsEverySignalWhereTheDbcSays) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   std::mt19937_64 rng(0xB00D1ULL);
   std::uniform_int_distribution<int> counter_dist(0, 14);
   for (const auto& m : db.messages) {
@@ -174,7 +176,7 @@ TEST(DbcCodec, EncoderPutsEverySignalWhereTheDbcSays) {
 TEST(DbcCodec, DecoderReadsEverySignalWhereTheDbcSays) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   std::mt19937_64 rng(0xDEC0DEULL);
   std::uniform_int_distribution<int> counter_dist(0, 14);
   for (const auto& m : db.messages) {
@@ -212,7 +214,7 @@ TEST(DbcCodec, DecoderReadsEverySignalWhereTheDbcSays) {
 TEST(DbcCodec, OutOfRangeValuesSaturateAtTheDbcLimitsAndAreReported) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   for (const auto& m : db.messages) {
     const auto& b = bindings.at(m.name);
     for (const auto& s : m.signals) {
@@ -246,7 +248,7 @@ TEST(DbcCodec, OutOfRangeValuesSaturateAtTheDbcLimitsAndAreReported) {
 TEST(DbcCodec, RawValuesBeyondTheDbcRangeDecodeClampedAndReported) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   int checked = 0;
   for (const auto& m : db.messages) {
     const auto& b = bindings.at(m.name);
@@ -287,7 +289,7 @@ TEST(DbcCodec, RawValuesBeyondTheDbcRangeDecodeClampedAndReported) {
 TEST(DbcCodec, EverySingleBitErrorIsCaughtByTheCrc) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 13U);
+  ASSERT_EQ(db.messages.size(), 18U);
   for (const auto& m : db.messages) {
     SCOPED_TRACE(m.name);
     const auto& b = bindings.at(m.name);

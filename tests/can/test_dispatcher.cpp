@@ -89,6 +89,59 @@ TEST_F(Dispatcher, RoutesEveryMessageAndDeliversItsValue) {
   EXPECT_EQ(rx.codec_counters().decoded, 13U);
 }
 
+TEST_F(Dispatcher, SetPointFromTheOperatorArrivesWholeAndEnvelopeStatusIsRouted) {
+  SetPoint<double, 5> sp;
+  sp.position_rad_or_m = {1.25, 0.5, -0.125, 2.75, -1.5};
+  sp.move_time_s = 4.321;
+  sp.sequence = 201;
+  sp.reset_request = true;
+  std::array<Frame, Set::SetPoint::kSpec.frames> f{};
+  static_assert(Set::SetPoint::kSpec.frames == 4, "header + 3 frames of two joints for N = 5");
+  ASSERT_EQ(encode_all<Set::SetPoint>(sp, 7, CanAddressing{}, f), EncodeStatus::kOk);
+  for (unsigned k = 0; k < f.size(); ++k) {
+    const J1939Id id = parse_id(f[k].id);
+    EXPECT_EQ(id.source_address, 0x82) << "the operator's default address";
+    EXPECT_EQ(id.pdu_specific(), 0x40 + k);
+    EXPECT_EQ(id.priority, 3);
+    const DispatchResult r = rx.dispatch(f[k], 10 + k);
+    EXPECT_EQ(r.kind, MessageKind::kSetPoint);
+    EXPECT_EQ(r.e2e, E2EStatus::kOk);
+    EXPECT_EQ(r.sample_complete, k + 1 == f.size());
+  }
+  const SetPoint<double, 5>& got = rx.set_point().value();
+  for (std::size_t j = 0; j < 5; ++j) EXPECT_DOUBLE_EQ(got.position_rad_or_m[j], sp.position_rad_or_m[j]);
+  EXPECT_NEAR(got.move_time_s, 4.321, 1e-12);
+  EXPECT_EQ(got.sequence, 201);
+  EXPECT_TRUE(got.reset_request);
+  EXPECT_EQ(rx.set_point().poll(20), E2EStatus::kOk);
+  // A set point from the ECU's address is not the operator's: foreign source.
+  Frame spoof = f[0];
+  spoof.id = make_id(3, 0x40, CanAddressing{}.ecu_source_address);
+  EXPECT_EQ(rx.dispatch(spoof, 21).kind, MessageKind::kNone);
+  EXPECT_EQ(rx.counters().foreign_source, 1U);
+  // A group extension beyond the set point's frames is unknown.
+  Frame beyond = f[0];
+  beyond.id = make_id(3, 0x44, CanAddressing{}.operator_source_address);
+  EXPECT_EQ(rx.dispatch(beyond, 22).kind, MessageKind::kNone);
+  EXPECT_EQ(rx.counters().unknown_group, 1U);
+
+  EnvelopeStatus<double> es;
+  es.reason = EnvelopeState::kSlowed;
+  es.set_point_refused = false;
+  es.set_point_sequence = 201;
+  es.velocity_scale = 0.35;
+  es.margin_m = 0.2345;
+  es.margin_predicted_m = 0.1987;
+  Frame ef;
+  ASSERT_EQ(encode<Set::Envelope>(es, 0, CanAddressing{}, ef), EncodeStatus::kOk);
+  EXPECT_EQ(rx.dispatch(ef, 23).kind, MessageKind::kEnvelopeStatus);
+  EXPECT_EQ(rx.envelope_status().value().reason, EnvelopeState::kSlowed);
+  EXPECT_EQ(rx.envelope_status().value().set_point_sequence, 201);
+  EXPECT_NEAR(rx.envelope_status().value().velocity_scale, 0.35, 0.0025);
+  EXPECT_NEAR(rx.envelope_status().value().margin_m, 0.2345, 0.5e-4);
+  EXPECT_NEAR(rx.envelope_status().value().margin_predicted_m, 0.1987, 0.5e-4);
+}
+
 TEST_F(Dispatcher, FramesOfDifferentSamplesAreNeverMixed) {
   std::array<Frame, 3> a;
   std::array<Frame, 3> b;

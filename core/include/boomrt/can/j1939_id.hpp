@@ -7,18 +7,21 @@
 
 namespace boomrt::can {
 
-// Source addresses of the two nodes. Defaults sit in J1939's self-configurable
+// Source addresses of the nodes. Defaults sit in J1939's self-configurable
 // range (128..247); a truck integrator sets them to the values of their network.
 struct CanAddressing {
   std::uint8_t ecu_source_address = 0x80;
   std::uint8_t boom_sensor_source_address = 0x81;
+  std::uint8_t operator_source_address = 0x82;  // operator console (set points)
 };
 
 // Which node sends a message.
-enum class Sender : std::uint8_t { kEcu = 0, kBoomSensor = 1 };
+enum class Sender : std::uint8_t { kEcu = 0, kBoomSensor = 1, kOperator = 2 };
 
 constexpr std::uint8_t source_address(const CanAddressing& a, Sender s) {
-  return s == Sender::kEcu ? a.ecu_source_address : a.boom_sensor_source_address;
+  return s == Sender::kEcu          ? a.ecu_source_address
+         : s == Sender::kBoomSensor ? a.boom_sensor_source_address
+                                    : a.operator_source_address;
 }
 
 constexpr std::uint8_t kProprietaryBPduFormat = 0xFF;

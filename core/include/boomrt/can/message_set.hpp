@@ -10,12 +10,16 @@
 //   WheelLoads        0x30 (0xFF30)       4    ECU     1       100 Hz
 //   CgWrench          0x31, 0x32          4    ECU     2       100 Hz
 //   Stability         0x33 (0xFF33)       3    ECU     1       100 Hz
+//   EnvelopeStatus    0x34 (0xFF34)       3    ECU     1       100 Hz
+//   SetPoint          0x40+k (0xFF40+k)   3    operator 1+(N+1)/2 10 Hz
 // docs/can.md and config/boomrt.dbc describe every bit.
 #include "boomrt/can/cg_wrench.hpp"
 #include "boomrt/can/controller_status.hpp"
+#include "boomrt/can/envelope_status.hpp"
 #include "boomrt/can/heartbeat.hpp"
 #include "boomrt/can/joint_commands.hpp"
 #include "boomrt/can/joint_positions.hpp"
+#include "boomrt/can/set_point.hpp"
 #include "boomrt/can/stability.hpp"
 #include "boomrt/can/wheel_loads.hpp"
 
@@ -31,6 +35,8 @@ enum class MessageKind : std::uint8_t {
   kWheelLoads,
   kCgWrench,
   kStability,
+  kEnvelopeStatus,
+  kSetPoint,
 };
 
 constexpr const char* to_string(MessageKind k) {
@@ -44,6 +50,8 @@ constexpr const char* to_string(MessageKind k) {
     case MessageKind::kWheelLoads: return "WheelLoads";
     case MessageKind::kCgWrench: return "CgWrench";
     case MessageKind::kStability: return "Stability";
+    case MessageKind::kEnvelopeStatus: return "EnvelopeStatus";
+    case MessageKind::kSetPoint: return "SetPoint";
   }
   return "?";
 }
@@ -58,6 +66,8 @@ struct MessageSet {
   using Wheels = WheelLoadsMessage<S>;
   using Wrench = CgWrenchMessage<S>;
   using Stability = StabilityMessage<S>;
+  using Envelope = EnvelopeStatusMessage<S>;
+  using SetPoint = SetPointMessage<S, N>;
 };
 
 // The message a group extension belongs to (kNone for an unused one); which
@@ -74,6 +84,8 @@ constexpr MessageKind message_kind(std::uint8_t group_extension) {
   if (g == ge::kWheelLoads) return MessageKind::kWheelLoads;
   if (g == ge::kCgForce || g == ge::kCgMoment) return MessageKind::kCgWrench;
   if (g == ge::kStability) return MessageKind::kStability;
+  if (g == ge::kEnvelopeStatus) return MessageKind::kEnvelopeStatus;
+  if (g >= ge::kSetPoint && g < ge::kSetPoint + 1 + frames) return MessageKind::kSetPoint;
   return MessageKind::kNone;
 }
 

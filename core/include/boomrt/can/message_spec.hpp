@@ -28,6 +28,8 @@ constexpr std::uint8_t kWheelLoads = 0x30;
 constexpr std::uint8_t kCgForce = 0x31;
 constexpr std::uint8_t kCgMoment = 0x32;
 constexpr std::uint8_t kStability = 0x33;
+constexpr std::uint8_t kEnvelopeStatus = 0x34;
+constexpr std::uint8_t kSetPoint = 0x40;        // 0x40..0x4F, one per frame
 }  // namespace ge
 
 // Frames carried per multi-frame block at most (one group-extension block of 16).

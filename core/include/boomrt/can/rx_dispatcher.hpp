@@ -15,6 +15,7 @@ struct RxConfig {
   E2EReceiverConfig control{2, 10000};      // joint positions, joint commands (1 kHz)
   E2EReceiverConfig telemetry{2, 50000};    // wheel loads, CG wrench, stability (100 Hz)
   E2EReceiverConfig heartbeat{2, 300000};   // heartbeats, controller status (10 Hz)
+  E2EReceiverConfig operator_command{2, 300000};  // set points (10 Hz)
 };
 
 struct DispatchCounters {
@@ -51,6 +52,8 @@ class RxDispatcher {
     wheels_.configure(addressing, config.telemetry, now_us);
     wrench_.configure(addressing, config.telemetry, now_us);
     stability_.configure(addressing, config.telemetry, now_us);
+    envelope_.configure(addressing, config.telemetry, now_us);
+    set_point_.configure(addressing, config.operator_command, now_us);
   }
 
   DispatchResult dispatch(const Frame& f, std::uint64_t now_us) {
@@ -83,10 +86,13 @@ class RxDispatcher {
       case MessageKind::kWheelLoads: return route(wheels_, f, now_us, r);
       case MessageKind::kCgWrench: return route(wrench_, f, now_us, r);
       case MessageKind::kStability: return route(stability_, f, now_us, r);
+      case MessageKind::kEnvelopeStatus: return route(envelope_, f, now_us, r);
+      case MessageKind::kSetPoint: return route(set_point_, f, now_us, r);
       case MessageKind::kNone: break;
     }
     if (id.source_address == addressing_.ecu_source_address ||
-        id.source_address == addressing_.boom_sensor_source_address) {
+        id.source_address == addressing_.boom_sensor_source_address ||
+        id.source_address == addressing_.operator_source_address) {
       ++counters_.unknown_group;
     } else {
       ++counters_.foreign_source;
@@ -102,6 +108,8 @@ class RxDispatcher {
   MessageSlot<typename Set::Wheels>& wheel_loads() { return wheels_; }
   MessageSlot<typename Set::Wrench>& cg_wrench() { return wrench_; }
   MessageSlot<typename Set::Stability>& stability() { return stability_; }
+  MessageSlot<typename Set::Envelope>& envelope_status() { return envelope_; }
+  MessageSlot<typename Set::SetPoint>& set_point() { return set_point_; }
   const MessageSlot<typename Set::EcuHeartbeat>& ecu_heartbeat() const { return ecu_heartbeat_; }
   const MessageSlot<typename Set::BoomHeartbeat>& boom_heartbeat() const { return boom_heartbeat_; }
   const MessageSlot<typename Set::Status>& controller_status() const { return status_; }
@@ -110,6 +118,8 @@ class RxDispatcher {
   const MessageSlot<typename Set::Wheels>& wheel_loads() const { return wheels_; }
   const MessageSlot<typename Set::Wrench>& cg_wrench() const { return wrench_; }
   const MessageSlot<typename Set::Stability>& stability() const { return stability_; }
+  const MessageSlot<typename Set::Envelope>& envelope_status() const { return envelope_; }
+  const MessageSlot<typename Set::SetPoint>& set_point() const { return set_point_; }
 
   const DispatchCounters& counters() const { return counters_; }
   const CodecCounters& codec_counters() const { return codec_; }
@@ -142,6 +152,8 @@ class RxDispatcher {
   MessageSlot<typename Set::Wheels> wheels_{};
   MessageSlot<typename Set::Wrench> wrench_{};
   MessageSlot<typename Set::Stability> stability_{};
+  MessageSlot<typename Set::Envelope> envelope_{};
+  MessageSlot<typename Set::SetPoint> set_point_{};
 };
 
 }  // namespace boomrt::can
