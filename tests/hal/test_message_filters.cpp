@@ -50,8 +50,20 @@ TEST(MessageFilters, FollowTheConfiguredSourceAddresses) {
 TEST(MessageFilters, SensorSideSeesEveryEcuMessage) {
   CanFilterList boom;
   ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(boom, CanAddressing{}, Sender::kEcu)));
-  // EcuHeartbeat, ControllerStatus, JointCommands (3), WheelLoads, CgWrench (2), Stability.
-  EXPECT_EQ(boom.size(), 9U);
+  // EcuHeartbeat, ControllerStatus, JointCommands (3), WheelLoads, CgWrench (2), Stability,
+  // EnvelopeStatus.
+  EXPECT_EQ(boom.size(), 10U);
+}
+
+TEST(MessageFilters, EcuSeesTheOperatorsSetPoints) {
+  CanFilterList ecu;
+  ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, CanAddressing{}, Sender::kOperator)));
+  EXPECT_EQ(ecu.size(), 4U);  // SetPoint: a header frame and three joint frames
+  Set::SetPoint::Value sp{};
+  sp.sequence = 7;
+  std::array<boomrt::can::Frame, Set::SetPoint::kSpec.frames> frames{};
+  ASSERT_EQ(boomrt::can::encode_all<Set::SetPoint>(sp, 0, CanAddressing{}, frames), boomrt::can::EncodeStatus::kOk);
+  for (const auto& f : frames) EXPECT_EQ(classify(ecu, f), RxClass::kAccept);
 }
 
 TEST(MessageFilters, ReportsWhenTheListIsFull) {

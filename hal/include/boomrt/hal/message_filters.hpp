@@ -19,8 +19,8 @@ bool add_message(CanFilterList& list, const can::CanAddressing& a, can::Sender f
 }
 }  // namespace detail
 
-// Filters for the frames sent by `from` (kBoomSensor: what the ECU receives;
-// kEcu: what the boom sensor node and telemetry receive). false if the list
+// Filters for the frames sent by `from` (kBoomSensor and kOperator: what the ECU
+// receives; kEcu: what the boom sensor node and telemetry receive). false if the list
 // ran out of room (it then holds the filters that fitted).
 template <typename S, int N>
 bool add_filters_for_sender(CanFilterList& list, const can::CanAddressing& a, can::Sender from) {
@@ -32,7 +32,9 @@ bool add_filters_for_sender(CanFilterList& list, const can::CanAddressing& a, ca
          detail::add_message<typename Set::Commands>(list, a, from) &&
          detail::add_message<typename Set::Wheels>(list, a, from) &&
          detail::add_message<typename Set::Wrench>(list, a, from) &&
-         detail::add_message<typename Set::Stability>(list, a, from);
+         detail::add_message<typename Set::Stability>(list, a, from) &&
+         detail::add_message<typename Set::Envelope>(list, a, from) &&
+         detail::add_message<typename Set::SetPoint>(list, a, from);
 }
 
 }  // namespace boomrt::hal
