@@ -1,0 +1,274 @@
+#pragma once
+// The ECU's CAN side around the executive, pure (no hal, no OS): frames in ->
+// dispatcher (decode, E2E) -> one executive tick -> frames out. platform's
+// boomrt-ecu, boomrt-loopbench and the lockstep simulator run exactly this code;
+// they differ only in where the frames come from and go to.
+//
+//   received   JointPositions (boom, 1 kHz)   -> TickInput q_measured / fresh
+//              SetPoint (operator, 10 Hz)     -> set point, move time; a sample with
+//                                                a new Sequence starts a move; a
+//                                                sample with ResetRequest asks for a reset
+//   sent       JointCommands                    every tick (mode, effort)
+//              WheelLoads, CgWrench, Stability,
+//              EnvelopeStatus                   100 Hz
+//              EcuHeartbeat, ControllerStatus   10 Hz
+// Telemetry rates run on absolute time (now_us): a due message goes out on the first
+// tick at or after its time, the next is due one period later (no burst after a gap).
+// No heap; the per-tick work is fixed apart from the rate-divided telemetry.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "boomrt/can/message_tx.hpp"
+#include "boomrt/can/rx_dispatcher.hpp"
+#include "boomrt/ecu/executive.hpp"
+
+namespace boomrt::ecu {
+
+struct EcuNodeCounters {
+  std::uint32_t ticks = 0;
+  std::uint32_t frames_received = 0;     // every frame passed to receive()
+  std::uint32_t frames_rejected = 0;     // boomrt frames the E2E checks refused (CRC, DLC,
+                                         // repeated / frozen counter, wrong sequence)
+  std::uint32_t frames_ignored = 0;      // not boomrt's (see the dispatcher's counters)
+  std::uint32_t position_samples = 0;    // ticks with a fresh joint-position sample
+  std::uint32_t position_timeouts = 0;   // ticks with the joint positions timed out
+  std::uint32_t set_points = 0;          // set points with a new sequence passed on
+  std::uint32_t reset_requests = 0;      // SetPoint samples carrying a reset request
+  std::uint32_t overruns = 0;            // deadline overruns reported by the loop (wraps)
+  std::uint32_t frames_sent = 0;         // frames put into TxFrames
+  std::uint32_t encode_errors = 0;       // samples refused by the encoder (NaN): not sent
+};
+
+// Telemetry periods (absolute time, microseconds).
+constexpr std::uint64_t kEcuTelemetryPeriodUs = 10000;  // 100 Hz
+constexpr std::uint64_t kEcuStatusPeriodUs = 100000;    // 10 Hz
+
+constexpr can::NodeState node_state(control::SystemState s) {
+  switch (s) {
+    case control::SystemState::kInit: return can::NodeState::kInit;
+    case control::SystemState::kRun: return can::NodeState::kOperational;
+    case control::SystemState::kHold: return can::NodeState::kDegraded;
+    case control::SystemState::kFault: return can::NodeState::kFault;
+  }
+  return can::NodeState::kFault;
+}
+
+constexpr can::ControllerMode controller_mode(control::SystemState s) {
+  switch (s) {
+    case control::SystemState::kInit: return can::ControllerMode::kInit;
+    case control::SystemState::kRun: return can::ControllerMode::kActive;
+    case control::SystemState::kHold: return can::ControllerMode::kDegraded;
+    case control::SystemState::kFault: return can::ControllerMode::kFault;
+  }
+  return can::ControllerMode::kFault;
+}
+
+// ControllerStatus.FaultCode: low byte the fault cause (control::FaultCause, 0 none),
+// high byte the envelope's reason (control::EnvelopeReason, 0 clear).
+constexpr std::uint16_t fault_code(control::FaultCause cause, control::EnvelopeReason reason) {
+  return static_cast<std::uint16_t>(static_cast<unsigned>(cause) | (static_cast<unsigned>(reason) << 8U));
+}
+
+template <typename S, int N>
+class EcuNode {
+ public:
+  using Set = can::MessageSet<S, N>;
+  static constexpr std::size_t kMaxTxFrames = Set::Commands::kSpec.frames + Set::Wheels::kSpec.frames +
+                                              Set::Wrench::kSpec.frames + Set::Stability::kSpec.frames +
+                                              Set::Envelope::kSpec.frames + Set::EcuHeartbeat::kSpec.frames +
+                                              Set::Status::kSpec.frames;
+
+  struct TxFrames {
+    std::array<can::Frame, kMaxTxFrames> frames{};
+    std::size_t count = 0;
+  };
+
+  // Keeps references to boom and truck: they must outlive the node. Restarts the
+  // executive in INIT and the receivers' timeout clocks at now_us.
+  ExecutiveConfigError configure(const Model<S, N>& boom, const truck::TruckModel<S>& truck,
+                                 const ExecutiveConfig<S, N>& config, const can::CanAddressing& addressing,
+                                 std::uint64_t now_us) {
+    const ExecutiveConfigError e = executive_.configure(boom, truck, config);
+    if (e != ExecutiveConfigError::kOk) return e;
+    addressing_ = addressing;
+    dispatcher_.configure(addressing, rx_config_, now_us);
+    const std::uint32_t seq = in_.set_point_seq;  // the executive remembers the last one it saw
+    in_ = TickInput<S, N>{};
+    in_.set_point_seq = seq;
+    start_us_ = now_us;
+    next_telemetry_us_ = now_us;
+    next_status_us_ = now_us;
+    have_set_point_ = false;
+    last_sequence_ = 0;
+    set_point_refused_ = false;
+    return e;
+  }
+
+  // Receiver timeouts and counter jumps (applied by the next configure()).
+  void set_rx_config(const can::RxConfig& c) { rx_config_ = c; }
+
+  // Truck attitude from level (ISO 8855), e.g. from an inclinometer; 0 by default.
+  void set_attitude(S roll_rad, S pitch_rad) {
+    in_.slope_roll_rad = roll_rad;
+    in_.slope_pitch_rad = pitch_rad;
+  }
+
+  // One received frame: decoded and E2E-checked by the dispatcher; the value waits
+  // in its slot for the next step().
+  void receive(const can::Frame& frame, std::uint64_t now_us) {
+    ++counters_.frames_received;
+    const can::DispatchResult r = dispatcher_.dispatch(frame, now_us);
+    const bool ours = r.kind != can::MessageKind::kNone;
+    counters_.frames_ignored += static_cast<std::uint32_t>(!ours);
+    counters_.frames_rejected += static_cast<std::uint32_t>(ours && !can::usable(r.e2e));
+  }
+
+  void step(std::uint64_t now_us, std::uint32_t overruns_since_last, TxFrames& tx) {
+    ++counters_.ticks;
+    tx.count = 0;
+    in_.now_us = now_us;
+
+    // Joint positions: the last complete sample, fresh when it arrived since the last tick.
+    const can::E2EStatus pos = dispatcher_.joint_positions().poll(now_us);
+    const bool fresh = pos == can::E2EStatus::kOk;
+    const auto& q = dispatcher_.joint_positions().value().position_rad_or_m;
+    for (int i = 0; i < N; ++i) in_.q_measured[i] = q[static_cast<std::size_t>(i)];
+    in_.fresh = fresh ? control::all_joints<N>() : control::JointMask{0};
+    counters_.position_samples += static_cast<std::uint32_t>(fresh);
+    counters_.position_timeouts += static_cast<std::uint32_t>(pos == can::E2EStatus::kTimeout);
+
+    // Set point: a new Sequence (or the first sample) starts a move.
+    const bool sp_fresh = dispatcher_.set_point().poll(now_us) == can::E2EStatus::kOk;
+    const can::SetPoint<S, N>& sp = dispatcher_.set_point().value();
+    const bool new_set_point = sp_fresh && (!have_set_point_ || sp.sequence != last_sequence_);
+    if (new_set_point) {
+      have_set_point_ = true;
+      last_sequence_ = sp.sequence;
+      ++in_.set_point_seq;
+      for (int i = 0; i < N; ++i) in_.set_point[i] = sp.position_rad_or_m[static_cast<std::size_t>(i)];
+      in_.move_time_s = sp.move_time_s;
+      ++counters_.set_points;
+    }
+    in_.reset_request = sp_fresh && sp.reset_request;
+    counters_.reset_requests += static_cast<std::uint32_t>(in_.reset_request);
+    in_.overrun = overruns_since_last > 0;
+    counters_.overruns += overruns_since_last;
+
+    const std::uint32_t refused_before = out_.counters.set_points_refused;
+    executive_.step(in_, out_);
+    if (new_set_point) set_point_refused_ = out_.counters.set_points_refused != refused_before;
+
+    // Every tick: the joint commands.
+    commands_.mode = out_.mode;
+    for (int i = 0; i < N; ++i) commands_.effort_Nm_or_N[static_cast<std::size_t>(i)] = out_.command.effort[i];
+    send(commands_tx_, commands_, tx);
+
+    if (due(now_us, next_telemetry_us_, kEcuTelemetryPeriodUs)) send_telemetry(tx);
+    if (due(now_us, next_status_us_, kEcuStatusPeriodUs)) send_status(now_us, tx);
+  }
+
+  const TickInput<S, N>& input() const { return in_; }
+  const TickOutput<S, N>& output() const { return out_; }
+  const EcuNodeCounters& counters() const { return counters_; }
+  const can::RxDispatcher<S, N>& dispatcher() const { return dispatcher_; }
+  const Executive<S, N>& executive() const { return executive_; }
+  const can::CanAddressing& addressing() const { return addressing_; }
+
+ private:
+  static bool due(std::uint64_t now_us, std::uint64_t& next_us, std::uint64_t period_us) {
+    if (now_us < next_us) return false;
+    next_us += period_us;
+    if (next_us <= now_us) next_us = now_us + period_us;  // after a gap: resume, no burst
+    return true;
+  }
+
+  // A margin for the wire: a non-finite one is sent as the most negative value
+  // (outside the polygon), so the frame still goes out when it matters most.
+  static S wire_margin(S m) { return std::isfinite(m) ? m : S(-3.2768); }
+
+  template <class M>
+  void send(can::MessageTx<M>& txm, const typename M::Value& v, TxFrames& tx) {
+    std::array<can::Frame, M::kSpec.frames> f{};
+    const can::EncodeStatus st = txm.encode(v, addressing_, f);
+    const bool ok = (st == can::EncodeStatus::kOk || st == can::EncodeStatus::kSaturated) &&
+                    tx.count + f.size() <= kMaxTxFrames;
+    if (!ok) {
+      ++counters_.encode_errors;
+      return;
+    }
+    for (const can::Frame& x : f) tx.frames[tx.count++] = x;
+    counters_.frames_sent += static_cast<std::uint32_t>(f.size());
+  }
+
+  void send_telemetry(TxFrames& tx) {
+    can::WheelLoads<S> w;
+    for (std::size_t c = 0; c < truck::kCorners; ++c) {
+      w.load_N[c] = out_.wheel_loads.load_N[c];
+      w.lifted[c] = out_.wheel_loads.lifted[c];
+    }
+    send(wheels_tx_, w, tx);
+
+    can::CgWrench<S> cg;
+    for (int i = 0; i < 3; ++i) {
+      cg.force_N[static_cast<std::size_t>(i)] = out_.cg_wrench.force_N[i];
+      cg.moment_Nm[static_cast<std::size_t>(i)] = out_.cg_wrench.moment_Nm[i];
+    }
+    send(wrench_tx_, cg, tx);
+
+    can::StabilityMeasures<S> st;
+    st.min_load_ratio = out_.stability.min_load_ratio;
+    st.cop_margin_m = out_.stability.cop_margin_m;
+    st.force_angle_rad = out_.stability.force_angle_rad;
+    st.critical_edge = static_cast<can::TipEdge>(out_.stability.critical_edge);
+    st.tip_over = out_.stability.tip_over_imminent;
+    send(stability_tx_, st, tx);
+
+    can::EnvelopeStatus<S> es;
+    es.reason = static_cast<can::EnvelopeState>(out_.envelope.reason);
+    es.set_point_refused = set_point_refused_;
+    es.set_point_sequence = last_sequence_;
+    es.velocity_scale = out_.envelope.velocity_scale;
+    es.margin_m = wire_margin(out_.margin);
+    es.margin_predicted_m = wire_margin(out_.margin_predicted);
+    send(envelope_tx_, es, tx);
+  }
+
+  void send_status(std::uint64_t now_us, TxFrames& tx) {
+    can::Heartbeat hb;
+    hb.state = node_state(out_.fault.state);
+    hb.uptime_ms = static_cast<std::uint32_t>((now_us - start_us_) / 1000U);
+    send(heartbeat_tx_, hb, tx);
+
+    can::ControllerStatus cs;
+    cs.mode = controller_mode(out_.fault.state);
+    cs.fault_code = fault_code(out_.fault.cause, out_.envelope.reason);
+    cs.overrun_count = counters_.overruns;
+    send(status_tx_, cs, tx);
+  }
+
+  Executive<S, N> executive_{};
+  can::RxDispatcher<S, N> dispatcher_{};
+  can::RxConfig rx_config_{};
+  can::CanAddressing addressing_{};
+  TickInput<S, N> in_{};
+  TickOutput<S, N> out_{};
+  can::JointCommands<S, N> commands_{};
+  can::MessageTx<typename Set::Commands> commands_tx_{};
+  can::MessageTx<typename Set::Wheels> wheels_tx_{};
+  can::MessageTx<typename Set::Wrench> wrench_tx_{};
+  can::MessageTx<typename Set::Stability> stability_tx_{};
+  can::MessageTx<typename Set::Envelope> envelope_tx_{};
+  can::MessageTx<typename Set::EcuHeartbeat> heartbeat_tx_{};
+  can::MessageTx<typename Set::Status> status_tx_{};
+  std::uint64_t start_us_ = 0;
+  std::uint64_t next_telemetry_us_ = 0;
+  std::uint64_t next_status_us_ = 0;
+  std::uint8_t last_sequence_ = 0;
+  bool have_set_point_ = false;
+  bool set_point_refused_ = false;
+  EcuNodeCounters counters_{};
+};
+
+}  // namespace boomrt::ecu
