@@ -1,0 +1,10 @@
+# The boom hardware's side of the bus: encoder models and the boom's CAN node with
+# its fault injection, checked against core's own ECU-side receivers.
+if(TARGET boomrt::plant_io)
+  boomrt_add_gtest(test_plant_io_sensors
+    SOURCES test_joint_sensors.cpp
+    LIBS boomrt::plant_io)
+  boomrt_add_gtest(test_plant_io_node
+    SOURCES test_boom_can_node.cpp
+    LIBS boomrt::plant_io)
+endif()
