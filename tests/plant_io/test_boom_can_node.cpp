@@ -219,6 +219,9 @@ TEST_F(BoomNodeVsEcu, CommandFloodComesFromAForeignSourceOnTheCommandId) {
   const std::uint8_t sa = node.flood_source_address();
   EXPECT_NE(sa, addr.ecu_source_address);
   EXPECT_NE(sa, addr.boom_sensor_source_address);
+  EXPECT_NE(sa, addr.operator_source_address);
+  EXPECT_FALSE(node.set_flood_source_address(addr.operator_source_address));
+  EXPECT_FALSE(node.set_flood_source_address(addr.ecu_source_address));
   for (std::size_t i = 0; i < tx.count; ++i) {
     const can::J1939Id id = can::parse_id(tx.frames[i].id);
     EXPECT_EQ(id.source_address, sa);
@@ -421,6 +424,13 @@ TEST_F(EcuToBoom, TelemetryIsDecodedWithItsTime) {
   node.receive(w2[1], 410);
   ASSERT_EQ(can::encode<Set::Stability>(sm, 0, addr, f), can::EncodeStatus::kOk);
   node.receive(f, 500);
+  can::EnvelopeStatus<double> es;
+  es.reason = can::EnvelopeState::kSlowed;
+  es.velocity_scale = 0.5;
+  es.margin_m = 0.21;
+  es.set_point_sequence = 9;
+  ASSERT_EQ(can::encode<Set::Envelope>(es, 0, addr, f), can::EncodeStatus::kOk);
+  node.receive(f, 550);
 
   const sim::EcuTelemetry& t = node.telemetry();
   ASSERT_TRUE(t.controller_status.has);
@@ -441,7 +451,13 @@ TEST_F(EcuToBoom, TelemetryIsDecodedWithItsTime) {
   ASSERT_TRUE(t.stability.has);
   EXPECT_NEAR(t.stability.value.cop_margin_m, 0.38, 0.5e-4);
   EXPECT_EQ(t.stability.value.critical_edge, can::TipEdge::kLeft);
-  EXPECT_EQ(node.counters().telemetry_frames_ok, 6U);
+  ASSERT_TRUE(t.envelope_status.has);
+  EXPECT_EQ(t.envelope_status.time_us, 550U);
+  EXPECT_EQ(t.envelope_status.value.reason, can::EnvelopeState::kSlowed);
+  EXPECT_NEAR(t.envelope_status.value.velocity_scale, 0.5, 0.0025);
+  EXPECT_NEAR(t.envelope_status.value.margin_m, 0.21, 0.5e-4);
+  EXPECT_EQ(t.envelope_status.value.set_point_sequence, 9U);
+  EXPECT_EQ(node.counters().telemetry_frames_ok, 7U);
 
   // From a foreign source, or corrupt: refused, the value stays.
   CanAddressing foreign = addr;
@@ -473,9 +489,17 @@ TEST_F(EcuToBoom, OtherTrafficIsCountedAndDropped) {
   Node::TxFrames tx;
   other.publish(0, Vec5::Zero(), tx);
   for (std::size_t i = 0; i < tx.count; ++i) node.receive(tx.frames[i], 0);
+  // The operator's set point is for the ECU.
+  can::SetPoint<double, 5> sp;
+  sp.sequence = 1;
+  std::array<can::Frame, Set::SetPoint::kSpec.frames> spf{};
+  ASSERT_EQ(can::encode_all<Set::SetPoint>(sp, 0, addr, spf), can::EncodeStatus::kOk);
+  for (const auto& f : spf) node.receive(f, 0);
   EXPECT_EQ(node.counters().not_boomrt, 2U);
   EXPECT_EQ(node.counters().own_frames, 4U);
-  EXPECT_EQ(node.counters().frames_received, 6U);
+  EXPECT_EQ(node.counters().not_for_boom, spf.size());
+  EXPECT_EQ(node.counters().frames_received, 6U + spf.size());
+  EXPECT_EQ(node.counters().command_samples + node.counters().telemetry_frames_ok, 0U);
 }
 
 TEST(FaultWindows, NamesRoundTripAndBadWindowsAreRefused) {

@@ -81,7 +81,7 @@ class BoomCanNode {
   const can::CanAddressing& addressing() const { return addressing_; }
 
   // The source address of flood frames: by default the first of 0x90, 0x91, ...
-  // that is neither node's; set_flood_source_address refuses either node's address.
+  // that is no node's (ECU, boom, operator); set_flood_source_address refuses those.
   std::uint8_t flood_source_address() const { return flood_source_; }
   bool set_flood_source_address(std::uint8_t sa);
 
@@ -90,6 +90,10 @@ class BoomCanNode {
     if (tx.count < kMaxTxFrames) tx.frames[tx.count++] = f;
   }
   void note_command_timeout(std::uint64_t now_us);
+  bool is_node_address(std::uint8_t sa) const {
+    return sa == addressing_.ecu_source_address || sa == addressing_.boom_sensor_source_address ||
+           sa == addressing_.operator_source_address;
+  }
   template <class Slot, class V>
   void receive_telemetry(Slot& slot, Received<V>& into, const can::Frame& f, std::uint64_t now_us);
 
@@ -118,6 +122,7 @@ class BoomCanNode {
   can::MessageSlot<typename Set::Wheels> wheels_{};
   can::MessageSlot<typename Set::Wrench> wrench_{};
   can::MessageSlot<typename Set::Stability> stability_{};
+  can::MessageSlot<typename Set::Envelope> envelope_{};
   can::CodecCounters rx_codec_{};
   EcuTelemetry telemetry_{};
 };

@@ -23,9 +23,7 @@ void BoomCanNode<N>::configure(const can::CanAddressing& a, std::uint64_t comman
   flood_counter_ = 0;
   flood_next_frame_ = 0;
   flood_source_ = 0x90;
-  while (flood_source_ == a.ecu_source_address || flood_source_ == a.boom_sensor_source_address) {
-    ++flood_source_;
-  }
+  while (is_node_address(flood_source_)) ++flood_source_;
   commands_.configure(a, command_timeout_us, now_us);
   in_command_timeout_ = false;
   const can::RxConfig rx;  // core's receive settings for these message classes
@@ -34,6 +32,7 @@ void BoomCanNode<N>::configure(const can::CanAddressing& a, std::uint64_t comman
   wheels_.configure(a, rx.telemetry, now_us);
   wrench_.configure(a, rx.telemetry, now_us);
   stability_.configure(a, rx.telemetry, now_us);
+  envelope_.configure(a, rx.telemetry, now_us);
   telemetry_ = EcuTelemetry{};
 }
 
@@ -46,9 +45,7 @@ bool BoomCanNode<N>::add_fault(const FaultWindow& w) {
 
 template <int N>
 bool BoomCanNode<N>::set_flood_source_address(std::uint8_t sa) {
-  if (sa == addressing_.ecu_source_address || sa == addressing_.boom_sensor_source_address) {
-    return false;
-  }
+  if (is_node_address(sa)) return false;
   flood_source_ = sa;
   return true;
 }
@@ -184,13 +181,17 @@ void BoomCanNode<N>::receive(const can::Frame& f, std::uint64_t now_us) {
     case can::MessageKind::kWheelLoads:
     case can::MessageKind::kCgWrench:
     case can::MessageKind::kStability:
+    case can::MessageKind::kEnvelopeStatus:
       if (!from_ecu) {
         ++counters_.foreign_source;
         return;
       }
       break;
-    default:  // kNone, and messages this node does not read (core's set may grow)
+    case can::MessageKind::kNone:
       ++counters_.not_boomrt;
+      return;
+    default:  // boomrt messages for other nodes (SetPoint), and any core adds later
+      ++counters_.not_for_boom;
       return;
   }
   switch (kind) {
@@ -208,6 +209,9 @@ void BoomCanNode<N>::receive(const can::Frame& f, std::uint64_t now_us) {
       break;
     case can::MessageKind::kStability:
       receive_telemetry(stability_, telemetry_.stability, f, now_us);
+      break;
+    case can::MessageKind::kEnvelopeStatus:
+      receive_telemetry(envelope_, telemetry_.envelope_status, f, now_us);
       break;
     default:
       break;

@@ -23,6 +23,7 @@ struct BoomNodeCounters {
   // Receive (receive()).
   std::uint32_t frames_received = 0;        // every frame passed to receive()
   std::uint32_t not_boomrt = 0;             // error, remote, 11-bit, foreign PGN, unused group
+  std::uint32_t not_for_boom = 0;           // boomrt messages the boom does not read (SetPoint)
   std::uint32_t own_frames = 0;             // the boom's own messages seen again (loopback)
   std::uint32_t foreign_source = 0;         // an ECU message id from a source that is not the ECU
                                             // (JointCommands ones also count below)

@@ -20,6 +20,7 @@ struct EcuTelemetry {
   Received<can::WheelLoads<double>> wheel_loads;
   Received<can::CgWrench<double>> cg_wrench;
   Received<can::StabilityMeasures<double>> stability;
+  Received<can::EnvelopeStatus<double>> envelope_status;
 };
 
 }  // namespace boomrt::sim
