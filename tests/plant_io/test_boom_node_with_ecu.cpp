@@ -249,6 +249,25 @@ TEST(BoomNodeWithEcu, EcuStallAndBusDownTimeTheBoomOutToHold) {
   }
 }
 
+TEST(BoomNodeWithEcu, StartupWithoutSensorsFaultsAtTheStartupTimeout) {
+  Wire w;
+  ASSERT_TRUE(w.node.add_fault({FaultKind::kSensorSilence, 0, 5000000, 0, 0}));
+  const std::uint64_t timeout = w.ecfg.fault.startup_timeout_ticks;
+  std::uint64_t fault_at = ~std::uint64_t{0};
+  while (w.now_us < (timeout + 100) * kPeriod_us) {
+    const std::uint64_t t = w.now_us;
+    w.period();
+    ASSERT_NE(w.applied.mode, CommandMode::kEffort) << "never driven without sensors, at " << t;
+    if (w.state == SystemState::kFault && fault_at == ~std::uint64_t{0}) fault_at = t;
+  }
+  // Tick 1 at 0 ms: INIT faults on tick startup_timeout_ticks.
+  EXPECT_EQ(fault_at, (timeout - 1) * kPeriod_us);
+  EXPECT_EQ(w.ecu.output().fault.cause, control::FaultCause::kStartupTimeout);
+  EXPECT_EQ(w.applied.mode, CommandMode::kHold);
+  EXPECT_EQ(w.node.telemetry().controller_status.value.mode, can::ControllerMode::kFault);
+  EXPECT_EQ(w.node.counters().position_samples_sent, 0U);
+}
+
 TEST(BoomNodeWithEcu, CommandFloodIsIgnoredByBothNodes) {
   Wire w;
   ASSERT_TRUE(w.node.add_fault({FaultKind::kCommandFlood, 50000, 150000, 0, 12}));

@@ -108,13 +108,13 @@ TEST(JointSensors, LatencyDelaysByExactlyKPeriods) {
     ASSERT_TRUE(s.configure(c));
     Vec5 q0 = Vec5::Constant(-1.0);
     s.reset(q0);
+    Vec5 inputs[200];
     for (int k = 0; k < 200; ++k) {
-      Vec5 q;
-      for (int i = 0; i < 5; ++i) q[i] = 0.001 * k + 10.0 * i;
-      const Vec5 m = s.measure(q);
+      for (int i = 0; i < 5; ++i) inputs[k][i] = 0.001 * k + 10.0 * i;
+      const Vec5 m = s.measure(inputs[k]);
+      const Vec5& expected = k < lag ? q0 : inputs[k - lag];
       for (int i = 0; i < 5; ++i) {
-        const double expected = k < lag ? q0[i] : 0.001 * (k - lag) + 10.0 * i;
-        ASSERT_EQ(m[i], expected) << "lag " << lag << " period " << k << " joint " << i;
+        ASSERT_EQ(m[i], expected[i]) << "lag " << lag << " period " << k << " joint " << i;
       }
     }
   }
