@@ -12,7 +12,7 @@ file(GLOB BOOMRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 if(BOOMRT_CLI_SOURCES)
   add_executable(boomrt ${BOOMRT_CLI_SOURCES})
   target_include_directories(boomrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_link_libraries(boomrt PRIVATE boomrt::core boomrt::hal boomrt::config)
+  target_link_libraries(boomrt PRIVATE boomrt::core boomrt::hal boomrt::config PkgConfig::TOMLPP)
   foreach(lib plant plant_io)
     if(TARGET boomrt::${lib})
       target_link_libraries(boomrt PRIVATE boomrt::${lib})

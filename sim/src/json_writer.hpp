@@ -34,6 +34,11 @@ class JsonWriter {
     }
     return *this;
   }
+  JsonWriter& null() {
+    comma();
+    out_ += "null";
+    return *this;
+  }
   JsonWriter& value(int v) {
     comma();
     out_ += std::to_string(v);

@@ -1,0 +1,16 @@
+# boomrt sim as a user runs it: closed-loop scenarios over the in-process bus, their
+# outputs, scenario files and their errors, fault reactions; the step-response meter.
+if(TARGET boomrt)
+  boomrt_add_gtest(boomrt_sim_cli_test SOURCES sim_cli_test.cpp LABELS unit cli sim)
+  target_include_directories(boomrt_sim_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  target_compile_definitions(boomrt_sim_cli_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>")
+  add_dependencies(boomrt_sim_cli_test boomrt)
+  set(launcher "")
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" launcher)
+    set(launcher "'${launcher}' ")
+  endif()
+  target_compile_definitions(boomrt_sim_cli_test PRIVATE BOOMRT_CLI_LAUNCHER="${launcher}")
+endif()
+boomrt_add_gtest(boomrt_settling_test SOURCES settling_test.cpp LABELS unit sim)
+target_include_directories(boomrt_settling_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)

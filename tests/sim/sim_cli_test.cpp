@@ -1,0 +1,230 @@
+// boomrt sim as a user runs it: the built-in scenarios closed loop over the
+// in-process bus (plant and ECU exchanging only CAN frames), the files each run
+// writes, scenario files and their errors, and the ECU's reaction to faults the
+// boom's side injects.
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "json_fields.hpp"
+#include "run_cli.hpp"
+
+namespace {
+
+using boomrt::test::json_array;
+using boomrt::test::read_file;
+using boomrt::test::run_cli;
+using boomrt::test::unique_temp;
+using boomrt::test::write_temp;
+
+constexpr double kDeg = M_PI / 180.0;
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// A number field of the summary; NaN for null or missing.
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":(null|[-+0-9.eE]+|true|false)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re)) return std::nan("");
+  const std::string v = m[1];
+  if (v == "null") return std::nan("");
+  if (v == "true") return 1;
+  if (v == "false") return 0;
+  return std::strtod(v.c_str(), nullptr);
+}
+
+std::string json_string(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\":\"([^\"]*)\"");
+  std::smatch m;
+  return std::regex_search(json, m, re) ? std::string(m[1]) : std::string();
+}
+
+struct SimResult {
+  int exit_code;
+  std::string dir;
+  std::string summary;
+  std::string err;
+};
+
+SimResult sim(const std::string& args) {
+  SimResult r;
+  r.dir = unique_temp("sim");
+  const auto res = run_cli("sim --out '" + r.dir + "' " + args);
+  r.exit_code = res.exit_code;
+  r.err = res.err;
+  r.summary = read_file(r.dir + "/summary.json");
+  return r;
+}
+
+TEST(SimScenario, PaperSim1TurntableSettlesWithGravityCompensation) {
+  const SimResult r = sim("--scenario paper-sim1 --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_string(r.summary, "scenario"), "paper-sim1");
+  EXPECT_EQ(json_string(r.summary, "controller"), "pd-gravity");
+  const auto sp = json_array(r.summary, "setpoint");
+  const auto fq = json_array(r.summary, "final_q");
+  ASSERT_EQ(sp.size(), 5U);
+  ASSERT_EQ(fq.size(), 5U);
+  EXPECT_NEAR(sp[0], 1.0472, 1e-9);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_NEAR(fq[i], sp[i], i == 3 ? 0.005 : 0.5 * kDeg) << "joint " << i + 1;
+  }
+  const double ts = json_number(r.summary, "settling_time_s");
+  ASSERT_FALSE(std::isnan(ts)) << "did not settle";
+  EXPECT_GT(ts, 1.0);  // 60 degrees at <= 0.5 rad/s cannot take less than 2 s of motion
+  EXPECT_LT(ts, 6.0);
+  EXPECT_EQ(json_array(r.summary, "force").size(), 3U);  // final_cg_wrench.force
+  EXPECT_EQ(json_array(r.summary, "max_overshoot").size(), 5U);
+  EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "run");
+  // One CSV row per period: 8 s at 1 kHz plus the start.
+  EXPECT_EQ(json_number(r.summary, "csv_rows"), 8001);
+  EXPECT_TRUE(exists(r.dir + "/run.csv"));
+  EXPECT_FALSE(exists(r.dir + "/run.csv.tmp"));
+  EXPECT_FALSE(exists(r.dir + "/summary.json.tmp"));
+}
+
+TEST(SimScenario, PaperSim2UpperBoomSettles) {
+  const SimResult r = sim("--scenario paper-sim2 --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto sp = json_array(r.summary, "setpoint");
+  const auto fq = json_array(r.summary, "final_q");
+  ASSERT_EQ(fq.size(), 5U);
+  EXPECT_NEAR(sp[2], 0.523599, 1e-9);
+  EXPECT_NEAR(fq[2], sp[2], 0.5 * kDeg);
+  EXPECT_FALSE(std::isnan(json_number(r.summary, "settling_time_s")));
+}
+
+TEST(SimScenario, PlainPdLeavesTheGravityErrorThatCompensationRemoves) {
+  const SimResult pd = sim("--scenario paper-sim2 --controller pd --no-plots");
+  const SimResult pdg = sim("--scenario paper-sim2 --controller pd-gravity --no-plots");
+  ASSERT_EQ(pd.exit_code, 0) << pd.err;
+  ASSERT_EQ(pdg.exit_code, 0) << pdg.err;
+  EXPECT_EQ(json_string(pd.summary, "controller"), "pd");
+  const auto e_pd = json_array(pd.summary, "steady_state_error");
+  const auto e_pdg = json_array(pdg.summary, "steady_state_error");
+  ASSERT_EQ(e_pd.size(), 5U);
+  // The lower boom carries the most weight: without compensation it sags by
+  // gravity torque / kp; with compensation the error is within the encoder's reach.
+  EXPECT_GT(std::fabs(e_pd[1]), 0.05 * kDeg);
+  EXPECT_LT(std::fabs(e_pdg[1]), 0.5 * std::fabs(e_pd[1]));
+}
+
+TEST(SimScenario, TipOverApproachIsStoppedByTheEnvelopeBeforeTheTruckTips) {
+  const SimResult r = sim("--scenario tip-over-approach --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_number(r.summary, "tip_over"), 0);
+  EXPECT_EQ(json_number(r.summary, "wheel_lifted"), 0);
+  EXPECT_GT(json_number(r.summary, "envelope_limited_ticks"), 0);
+  // The operator asked for a pose whose margin (0.027 m) is under the limit
+  // (0.10 m): the boom stops short of it and the margin stays near the limit.
+  EXPECT_GT(json_number(r.summary, "min_cop_margin_m"), 0.05);
+  const auto fq = json_array(r.summary, "final_q");
+  ASSERT_EQ(fq.size(), 5U);
+  EXPECT_LT(fq[3], 1.2 - 0.05);  // the extension did not reach full stroke
+}
+
+TEST(SimScenario, SlewToSideMovesTheLoadToTheLeftWheels) {
+  const SimResult r = sim("--scenario slew-to-side --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto loads = json_array(r.summary, "final_wheel_loads");  // fl, fr, rl, rr
+  ASSERT_EQ(loads.size(), 4U);
+  EXPECT_GT(loads[0], loads[1]);  // boom over the left side
+  EXPECT_GT(loads[2], loads[3]);
+  EXPECT_FALSE(std::isnan(json_number(r.summary, "settling_time_s")));
+}
+
+TEST(SimScenario, PlotsArePngFiles) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const SimResult r = sim("--scenario paper-sim1 --duration 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* png : {"joint_angles.png", "joint_torques.png", "base_moments.png", "base_forces.png",
+                          "wheel_loads.png", "stability.png"}) {
+    const std::string head = read_file(r.dir + "/" + png).substr(0, 8);
+    EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+    EXPECT_FALSE(exists(r.dir + "/" + png + ".tmp")) << png;
+  }
+}
+
+// A scenario file with a sensor-silence fault: the ECU must hold within its
+// configured time, never drive the boom on stale data, and come back when the
+// sensors do (short silence) or latch FAULT (long silence).
+std::string silence_scenario(double start_s, double end_s) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "name = \"silence\"\nduration = 3.0\nstart = [0.3, 0.3, 0.0, 0.0, 0.0]\n"
+                "[[setpoint]]\ntime = 0.2\nq = [0.6, 0.3, 0.0, 0.0, 0.0]\n"
+                "[[fault]]\nkind = \"sensor-silence\"\nstart = %g\nend = %g\n",
+                start_s, end_s);
+  return buf;
+}
+
+TEST(SimFaults, ShortSensorSilenceHoldsThenRecovers) {
+  const std::string file = write_temp("short.toml", silence_scenario(1.0, 1.05));
+  const SimResult r = sim("--scenario '" + file + "' --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_string(r.summary, "reaction"), "hold");
+  const double detected = json_number(r.summary, "detected_after_ms");
+  ASSERT_FALSE(std::isnan(detected));
+  EXPECT_LE(detected, 50);
+  EXPECT_FALSE(std::isnan(json_number(r.summary, "recovered_at_s")));
+  EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
+}
+
+TEST(SimFaults, LongSensorSilenceLatchesFaultAndTheBoomStops) {
+  const std::string file = write_temp("long.toml", silence_scenario(1.0, 2.5));
+  const SimResult r = sim("--scenario '" + file + "' --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "fault");
+  EXPECT_TRUE(std::isnan(json_number(r.summary, "recovered_at_s")));  // latched: needs a reset
+  EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
+}
+
+TEST(SimScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
+  struct Case {
+    const char* text;
+    const char* expect;  // regex on stderr
+  } cases[] = {
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0, 0]\nspeed = 3\n", ":3: speed: unknown key"},
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0]\n", ":2: start: has 4 entries; the machine has 5 joints"},
+      {"start = [0, 0.3, 0, 0, 0]\n", ": duration: missing key"},
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0, 0]\n[[fault]]\nkind = \"gremlins\"\nstart = 1.0\nend = 2.0\n",
+       ":4: fault\\[0\\].kind: unknown fault 'gremlins'"},
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0, 0]\n[[setpoint]]\ntime = 1.0\nq = [0, 0.3, 0, 0, \"x\"]\n",
+       ":5: setpoint\\[0\\].q\\[4\\]: must be a finite number"},
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0, 0]\ncontroller = \"bang-bang\"\n", ":3: controller: must be"},
+      {"duration = 2.0\nstart = [0, 0.3, 0, 0, 0\n", "TOML syntax error"},
+  };
+  for (const Case& c : cases) {
+    const std::string file = write_temp("bad.toml", c.text);
+    const auto res = run_cli("sim --no-plots --out '" + unique_temp("bad") + "' --scenario '" + file + "'");
+    EXPECT_EQ(res.exit_code, 2) << c.text;
+    EXPECT_TRUE(std::regex_search(res.err, std::regex(c.expect))) << c.text << "\nstderr: " << res.err;
+  }
+}
+
+TEST(SimScenarioFile, PosesOutsideTheJointLimitsAreRefused) {
+  const std::string file = write_temp("limits.toml", "duration = 2.0\nstart = [0, 2.0, 0, 0, 0]\n");
+  const auto res = run_cli("sim --no-plots --out '" + unique_temp("lim") + "' --scenario '" + file + "'");
+  EXPECT_EQ(res.exit_code, 2);
+  EXPECT_NE(res.err.find("start"), std::string::npos) << res.err;
+  EXPECT_NE(res.err.find("outside the joint's limits"), std::string::npos) << res.err;
+}
+
+TEST(SimArguments, BadArgumentsExitTwoWithTheOptionNamed) {
+  for (const char* args : {"--scenario nowhere", "--controller bang", "--rate 0", "--duration -1",
+                           "--integrator euler", "--bogus 1"}) {
+    const auto res = run_cli(std::string("sim --no-plots --out '") + unique_temp("args") + "' " + args);
+    EXPECT_EQ(res.exit_code, 2) << args;
+    EXPECT_FALSE(res.err.empty()) << args;
+  }
+}
+
+}  // namespace
