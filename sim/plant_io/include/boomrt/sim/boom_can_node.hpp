@@ -9,6 +9,9 @@
 // Per period:  node.receive(f, now) for each frame read from the bus;
 //              tx = node.publish(now, sensors.measure(q_true)) -> bus;
 //              node.flood_frames(now, tx) -> bus;  plant applies node.command(now).
+// The boom's receive filter: hal::add_filters_for_sender<double, N>(list, a,
+// can::Sender::kEcu). With it the kernel (or the in-process bus) drops flood frames
+// before receive() sees them; receive() still counts them when no filter is set.
 #include <array>
 #include <cstddef>
 #include <cstdint>

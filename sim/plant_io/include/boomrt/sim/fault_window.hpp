@@ -11,6 +11,15 @@
 //   command-flood    JointCommands-id frames from a foreign source       1..16 frames per period
 //   bus-down         applied by the runner at bus level                  -
 //   ecu-stall        applied by the runner at the ECU's tick             -
+//
+// What the positions' alive counter does, and so what the ECU sees after a window:
+//   silence   the counter stops with the sender; the first sample after is delta 1 (OK)
+//   frozen    the next sample after is +1 from the frozen value (OK)
+//   crc       the counter runs on under the corrupt frames: after k unseen samples the
+//             first good one is delta (k + 1) mod 15 (OK-SOME-LOST, or WRONG-SEQUENCE
+//             and taken one period later); a multiple of 15 lands on delta 1 again,
+//             E2E's blind spot for long gaps, so pick fault windows that are not.
+//   bus-down  the same holds for the ECU's JointCommands when the ECU keeps ticking.
 #include <cstdint>
 
 namespace boomrt::sim {
