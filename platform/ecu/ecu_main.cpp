@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "boomrt/config/executive_config.hpp"
 #include "boomrt/config/machine_config.hpp"
 #include "boomrt/hal/monotonic_clock.hpp"
 #include "boomrt/hal/socketcan_bus.hpp"
@@ -16,6 +17,7 @@
 #include "boomrt/platform/realtime_setup.hpp"
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/platform/stats_report.hpp"
+#include "boomrt/truck/build_truck.hpp"
 #include "ecu_tick.hpp"
 
 #ifndef BOOMRT_DEFAULT_CONFIG
@@ -30,10 +32,11 @@ constexpr int kExitUsage = 2;
 constexpr int kExitCan = 3;
 
 const char* usage() {
-  return "usage: boomrt-ecu --can IFNAME [--config FILE] [--rate HZ] [--priority P] [--cpu N]\n"
-         "                  [--no-rt] [--seconds S]\n"
+  return "usage: boomrt-ecu --can IFNAME [--config FILE] [--controller LAW] [--rate HZ] [--priority P]\n"
+         "                  [--cpu N] [--no-rt] [--seconds S]\n"
          "  --can IFNAME   SocketCAN interface (e.g. can0, vcan0)\n"
          "  --config FILE  machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
+         "  --controller LAW  pd | pd-gravity | computed-torque (default: the file's [control] law)\n"
          "  --rate HZ      control rate, 1..10000 (default 1000)\n"
          "  --priority P   SCHED_FIFO priority 1..99 (default 80)\n"
          "  --cpu N        pin the loop to CPU N\n"
@@ -45,6 +48,8 @@ const char* usage() {
 struct EcuOptions {
   std::string can_interface;
   std::string config_path = BOOMRT_DEFAULT_CONFIG;
+  bool controller_given = false;
+  ecu::ControllerKind controller = ecu::ControllerKind::kPdGravity;
   double rate_hz = 1000;
   int priority = 80;
   int cpu = -1;
@@ -73,6 +78,12 @@ int parse(int argc, char** argv, EcuOptions& o) {
     } else if (a == "--config") {
       if (!need()) return fail("--config needs a file");
       o.config_path = argv[++i];
+    } else if (a == "--controller") {
+      if (!need() || !ecu::controller_kind_from(v, o.controller)) {
+        return fail("--controller needs pd, pd-gravity or computed-torque");
+      }
+      o.controller_given = true;
+      ++i;
     } else if (a == "--rate") {
       if (!need() || !platform::parse_double(v, o.rate_hz) || o.rate_hz < 1 || o.rate_hz > 10000) {
         return fail("--rate needs a rate in Hz in [1, 10000]");
@@ -104,6 +115,11 @@ hal::CanFilterList ecu_filters(const can::CanAddressing& a) {
     f.id = can::frame_id(ecu::Set::Positions::kSpec, a, k);
     list.add(f);
   }
+  for (unsigned k = 0; k < ecu::Set::SetPoint::kSpec.frames; ++k) {
+    hal::CanIdFilter f;
+    f.id = can::frame_id(ecu::Set::SetPoint::kSpec, a, k);
+    list.add(f);
+  }
   hal::CanIdFilter hb;
   hb.id = can::frame_id(ecu::Set::BoomHeartbeat::kSpec, a, 0);
   list.add(hb);
@@ -130,12 +146,22 @@ int main(int argc, char** argv) {
     return config::kConfigExitCode;
   }
   auto machine = std::make_unique<config::MachineConfig<ecu::kJoints>>();
-  auto executive = std::make_unique<ecu::EcuExecutive>();
+  auto model = std::make_unique<Model<double, ecu::kJoints>>();
+  auto truck_model = std::make_unique<truck::TruckModel<double>>();
   if (!config::load_machine<ecu::kJoints>(opt.config_path, *machine, err) ||
-      !config::build_model_from(*machine, executive->model, err)) {
+      !config::build_model_from(*machine, *model, err)) {
     std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
     return config::kConfigExitCode;
   }
+  truck::TruckField field = truck::TruckField::kNone;
+  if (truck::build_truck(machine->truck, *truck_model, &field) != truck::BuildStatus::kOk) {
+    std::fprintf(stderr, "boomrt-ecu: %s: %s: truck model refused\n", opt.config_path.c_str(),
+                 truck::truck_field_key(field));
+    return config::kConfigExitCode;
+  }
+  ecu::ExecutiveConfig<double, ecu::kJoints> ecfg =
+      config::executive_config_from(*machine, *model, 1.0 / opt.rate_hz);
+  if (opt.controller_given) ecfg.controller = opt.controller;
 
   // CAN: all set-up before the loop; a missing interface is fatal, a down one is not.
   hal::MonotonicClock clock;
@@ -167,7 +193,15 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "boomrt-ecu: %s at %.0f Hz, ", opt.can_interface.c_str(), opt.rate_hz);
   platform::print_realtime_report(stderr, rt);
 
-  auto tick = std::make_unique<ecu::EcuTick>(*bus, *executive, addressing, clock.now_us());
+  auto node = std::make_unique<ecu::Node>();
+  const ecu::ExecutiveConfigError ce = node->configure(*model, *truck_model, ecfg, addressing, clock.now_us());
+  if (ce != ecu::ExecutiveConfigError::kOk) {
+    std::fprintf(stderr, "boomrt-ecu: %s: executive configuration: %s\n", opt.config_path.c_str(),
+                 ecu::to_string(ce));
+    return config::kConfigExitCode;
+  }
+  std::fprintf(stderr, "boomrt-ecu: controller %s\n", ecu::to_string(ecfg.controller));
+  auto tick = std::make_unique<ecu::EcuTick>(*bus, *node);
   platform::MonotonicTimeSource time;
   platform::LoopConfig lc;
   lc.period_ns = static_cast<std::uint64_t>(std::llround(1e9 / opt.rate_hz));
@@ -183,5 +217,9 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "  can: %llu frames received, %llu receive errors, %llu send errors, %llu stale periods\n",
                static_cast<unsigned long long>(c.frames_received), static_cast<unsigned long long>(c.receive_errors),
                static_cast<unsigned long long>(c.send_errors), static_cast<unsigned long long>(c.stale_periods));
+  const ecu::EcuNodeCounters& n = node->counters();
+  std::fprintf(stderr, "  node: %u ticks, %u frames rejected (E2E), %u set points, %u resets requested, state %s\n",
+               n.ticks, n.frames_rejected, n.set_points, n.reset_requests,
+               control::to_string(node->output().fault.state));
   return exit == platform::LoopExit::kSleepFailed ? 1 : 0;
 }

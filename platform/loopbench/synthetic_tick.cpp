@@ -2,16 +2,31 @@
 
 #include <cmath>
 
+#include "boomrt/config/executive_config.hpp"
+#include "boomrt/truck/build_truck.hpp"
+
 namespace boomrt::loopbench {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
+constexpr std::uint64_t kSetPointPeriodUs = 100000;  // the operator console's 10 Hz
+constexpr std::uint64_t kNewTargetEvery = 50;        // set-point samples: a new target every 5 s
 
 hal::CanFilterList filters_for(const can::MessageSpec& spec, const can::CanAddressing& a) {
   hal::CanFilterList list;
   for (unsigned k = 0; k < spec.frames; ++k) {
     hal::CanIdFilter f;
     f.id = can::frame_id(spec, a, k);
+    list.add(f);
+  }
+  return list;
+}
+
+hal::CanFilterList ecu_filters(const can::CanAddressing& a) {
+  hal::CanFilterList list = filters_for(SyntheticTick::Set::Positions::kSpec, a);
+  for (unsigned k = 0; k < SyntheticTick::Set::SetPoint::kSpec.frames; ++k) {
+    hal::CanIdFilter f;
+    f.id = can::frame_id(SyntheticTick::Set::SetPoint::kSpec, a, k);
     list.add(f);
   }
   return list;
@@ -32,14 +47,7 @@ bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double perio
     error = std::string("truck model: ") + truck::truck_field_key(field);
     return false;
   }
-  ecu::ExecutiveConfig<double, kJoints> ecfg = ecu::executive_config_for(model_, cfg.control.kp, cfg.control.kd);
-  ecfg.dt_s = period_s;
-  ecfg.stability = cfg.stability;
-  const ecu::ExecutiveConfigError e = executive_.configure(model_, truck_, ecfg);
-  if (e != ecu::ExecutiveConfigError::kOk) {
-    error = std::string("executive: ") + ecu::to_string(e);
-    return false;
-  }
+  config_ = config::executive_config_from(cfg, model_, period_s);
   // Each joint sweeps 40 % of its range around the middle at its own frequency
   // (0.13 .. 0.53 Hz), so the inputs vary on every tick without repeating soon.
   for (std::size_t i = 0; i < static_cast<std::size_t>(kJoints); ++i) {
@@ -48,42 +56,47 @@ bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double perio
     amplitude_[i] = 0.2 * (hi - lo);
     omega_[i] = kTwoPi * (0.13 + 0.1 * static_cast<double>(i));
   }
-  sensor_.emplace(bus_, hal::CanFilterList{});  // the sensor listens to nothing
-  ecu_.emplace(bus_, filters_for(Set::Positions::kSpec, addressing_));
+  sensor_.emplace(bus_, hal::CanFilterList{});    // the sensor listens to nothing
+  operator_.emplace(bus_, hal::CanFilterList{});  // nor does the operator console here
+  ecu_.emplace(bus_, ecu_filters(addressing_));
   monitor_.emplace(bus_, filters_for(Set::Wrench::kSpec, addressing_));
-  for (const hal::InProcessNode* n : {&*sensor_, &*ecu_, &*monitor_}) {
+  for (const hal::InProcessNode* n : {&*sensor_, &*operator_, &*ecu_, &*monitor_}) {
     if (n->attach_status() != hal::CanStatus::kOk) {
       error = std::string("in-process bus: ") + hal::to_string(n->attach_status());
       return false;
     }
   }
-  receivers_configured_ = false;  // on the first tick, at the loop's time
+  node_configured_ = false;  // on the first tick, at the loop's time
   return true;
 }
 
-void SyntheticTick::trajectory(double t_s, VecN<double, kJoints>& q, VecN<double, kJoints>& qd,
-                               VecN<double, kJoints>& qdd) const noexcept {
+void SyntheticTick::trajectory(double t_s, VecN<double, kJoints>& q) const noexcept {
   for (int i = 0; i < kJoints; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const double s = std::sin(omega_[k] * t_s), c = std::cos(omega_[k] * t_s);
-    q[i] = mid_[k] + amplitude_[k] * s;
-    qd[i] = amplitude_[k] * omega_[k] * c;
-    qdd[i] = -amplitude_[k] * omega_[k] * omega_[k] * s;
+    q[i] = mid_[k] + amplitude_[k] * std::sin(omega_[k] * t_s);
   }
+}
+
+void SyntheticTick::on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept {
+  static_cast<void>(now_us);
+  pending_overruns_ += skipped_deadlines;  // the ECU's fault machine sees them, as in boomrt-ecu
 }
 
 platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept {
   static_cast<void>(deadline_us);
   ++counters_.ticks;
   clock_.now_us_ = now_us;
-  if (!receivers_configured_) {
-    ecu_rx_.configure(addressing_, can::RxConfig{}, now_us);
+  if (!node_configured_) {
+    if (node_.configure(model_, truck_, config_, addressing_, now_us) != ecu::ExecutiveConfigError::kOk) {
+      return platform::TickStatus::kError;
+    }
     monitor_rx_.configure(addressing_, can::RxConfig{}, now_us);
-    receivers_configured_ = true;
+    next_set_point_us_ = now_us;
+    node_configured_ = true;
   }
   bool degraded = false;
-  VecN<double, kJoints> q_true, qd, qdd;
-  trajectory(static_cast<double>(tick_index_++) * period_s_, q_true, qd, qdd);
+  VecN<double, kJoints> q_true;
+  trajectory(static_cast<double>(tick_index_++) * period_s_, q_true);
 
   // Sensor -> bus: this cycle's sample, three frames with one alive counter.
   can::JointPositions<double, kJoints> sent;
@@ -98,19 +111,42 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
     if (sensor_->send(f) != hal::CanStatus::kOk) ++counters_.send_failures;
   }
 
-  // ECU: read -> decode and check -> dynamics.
+  // Operator -> bus at 10 Hz: the middle of the range, then 30 % of the way to either end.
+  if (now_us >= next_set_point_us_) {
+    next_set_point_us_ += kSetPointPeriodUs;
+    if (counters_.set_points_sent % kNewTargetEvery == 0) ++set_point_sequence_;
+    can::SetPoint<double, kJoints> sp;
+    const double side = (set_point_sequence_ % 2U) != 0U ? 0.3 : -0.3;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(kJoints); ++i) {
+      sp.position_rad_or_m[i] = mid_[i] + side * amplitude_[i];
+    }
+    sp.move_time_s = 4.0;
+    sp.sequence = set_point_sequence_;
+    std::array<can::Frame, Set::SetPoint::kSpec.frames> sp_frames{};
+    if (can::encode_all<Set::SetPoint>(sp, set_point_counter_, addressing_, sp_frames) != can::EncodeStatus::kOk) {
+      ++counters_.encode_failures;
+    }
+    set_point_counter_ = can::next_alive_counter(set_point_counter_);
+    for (const can::Frame& f : sp_frames) {
+      if (operator_->send(f) != hal::CanStatus::kOk) ++counters_.send_failures;
+    }
+    ++counters_.set_points_sent;
+  }
+
+  // ECU: read -> EcuNode (decode and check, the executive's tick, encode) -> write.
   std::size_t n = 0;
   ecu_->receive(rx_frames_, n);
-  for (std::size_t i = 0; i < n; ++i) ecu_rx_.dispatch(rx_frames_[i], now_us);
-  VecN<double, kJoints> q = q_true;
-  exec_in_.fresh = 0;
-  if (ecu_rx_.joint_positions().poll(now_us) == can::E2EStatus::kOk) {
-    exec_in_.fresh = control::all_joints<kJoints>();
+  for (std::size_t i = 0; i < n; ++i) node_.receive(rx_frames_[i], now_us);
+  node_.step(now_us, pending_overruns_, tx_);
+  pending_overruns_ = 0;
+  for (std::size_t i = 0; i < tx_.count; ++i) {
+    if (ecu_->send(tx_.frames[i]) != hal::CanStatus::kOk) ++counters_.send_failures;
+  }
+  const ecu::TickInput<double, kJoints>& in = node_.input();
+  if (in.fresh != 0U) {
     ++counters_.samples_decoded;
-    const auto& got = ecu_rx_.joint_positions().value();
     for (int i = 0; i < kJoints; ++i) {
-      q[i] = got.position_rad_or_m[static_cast<std::size_t>(i)];
-      if (std::fabs(q[i] - q_true[i]) > 0.5e-6 + 1e-12) {
+      if (std::fabs(in.q_measured[i] - q_true[i]) > 0.5e-6 + 1e-12) {
         ++counters_.position_mismatches;
         degraded = true;
       }
@@ -119,44 +155,32 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
     ++counters_.samples_missing;
     degraded = true;
   }
-  // The ECU's whole tick: estimator, fault machine, RNE wrench, truck step and
-  // stability, envelope-limited reference, control law, saturation.
-  static_cast<void>(qd);
-  static_cast<void>(qdd);
-  exec_in_.now_us = now_us;
-  exec_in_.q_measured = q;
-  executive_.step(exec_in_, exec_out_);
-  const Wrench<double>& cg = exec_out_.cg_wrench;
-  checksum_ += exec_out_.command.effort.sum() + cg.force_N.sum() + cg.moment_Nm.sum();
-
-  // ECU -> bus: the CG wrench, two frames; the monitor decodes and compares.
-  can::CgWrench<double> wrench;
+  const ecu::TickOutput<double, kJoints>& out = node_.output();
+  const Wrench<double>& cg = out.cg_wrench;
+  checksum_ += out.command.effort.sum() + cg.force_N.sum() + cg.moment_Nm.sum();
   for (int i = 0; i < 3; ++i) {
-    wrench.force_N[static_cast<std::size_t>(i)] = cg.force_N[i];
-    wrench.moment_Nm[static_cast<std::size_t>(i)] = cg.moment_Nm[i];
+    wrench_sent_.force_N[static_cast<std::size_t>(i)] = cg.force_N[i];
+    wrench_sent_.moment_Nm[static_cast<std::size_t>(i)] = cg.moment_Nm[i];
   }
-  std::array<can::Frame, Set::Wrench::kSpec.frames> wrench_frames{};
-  const can::EncodeStatus wst = can::encode_all<Set::Wrench>(wrench, wrench_counter_, addressing_, wrench_frames);
-  wrench_counter_ = can::next_alive_counter(wrench_counter_);
-  const bool wrench_in_range = wst == can::EncodeStatus::kOk;
-  if (wst != can::EncodeStatus::kOk && wst != can::EncodeStatus::kSaturated) ++counters_.encode_failures;
-  for (const can::Frame& f : wrench_frames) {
-    if (ecu_->send(f) != hal::CanStatus::kOk) ++counters_.send_failures;
-  }
+
+  // Monitor: decodes the CG wrench (sent at 100 Hz) and compares it with this tick's.
   monitor_->receive(rx_frames_, n);
   for (std::size_t i = 0; i < n; ++i) monitor_rx_.dispatch(rx_frames_[i], now_us);
   if (monitor_rx_.cg_wrench().poll(now_us) == can::E2EStatus::kOk) {
     ++counters_.wrenches_decoded;
     const auto& got = monitor_rx_.cg_wrench().value();
-    for (std::size_t i = 0; i < 3 && wrench_in_range; ++i) {
-      if (std::fabs(got.force_N[i] - wrench.force_N[i]) > 1.0 + 1e-9 ||
-          std::fabs(got.moment_Nm[i] - wrench.moment_Nm[i]) > 5.0 + 1e-9) {
+    bool in_range = true;  // not clamped on the wire
+    for (std::size_t i = 0; i < 3; ++i) {
+      in_range = in_range && std::fabs(wrench_sent_.force_N[i]) < 65534.0 &&
+                 std::fabs(wrench_sent_.moment_Nm[i]) < 327670.0;
+    }
+    for (std::size_t i = 0; i < 3 && in_range; ++i) {
+      if (std::fabs(got.force_N[i] - wrench_sent_.force_N[i]) > 1.0 + 1e-9 ||
+          std::fabs(got.moment_Nm[i] - wrench_sent_.moment_Nm[i]) > 5.0 + 1e-9) {
         ++counters_.wrench_mismatches;
         degraded = true;
       }
     }
-  } else {
-    degraded = true;
   }
   return degraded ? platform::TickStatus::kDegraded : platform::TickStatus::kOk;
 }

@@ -1,14 +1,15 @@
 #pragma once
-// The loop benchmark's tick until the executive replaces it: the work of one
-// controller cycle on the default 5-joint boom, with real CAN frames.
-//   sensor node: joint positions of a smooth trajectory -> 3 E2E-protected frames
-//   ECU node:    receive, dispatch (decode, CRC, alive counter), poll the sample,
-//                RNE with the trajectory's velocities and accelerations, mount and
-//                CG wrench, mass matrix; CG wrench -> 2 frames
-//   monitor node: receives and decodes the CG wrench (the round trip's far end)
+// The loop benchmark's tick: the ECU's whole cycle on the default 5-joint boom,
+// the same EcuNode as boomrt-ecu, with real CAN frames over the in-process bus.
+//   sensor node:   joint positions of a smooth trajectory -> 3 E2E-protected frames
+//   operator node: a SetPoint at 10 Hz, a new target every 5 s -> 4 frames
+//   ECU:           receive -> EcuNode (dispatch: decode, CRC, alive counter; one
+//                  executive tick: estimator, fault machine, RNE wrench, truck step
+//                  and stability, envelope, reference, control law; encode the
+//                  joint commands and the rate-divided telemetry) -> send
+//   monitor node:  receives and decodes the CG wrench (the round trip's far end)
 // Decoded values are checked against what was sent; a mismatch or a missing sample
 // makes the tick kDegraded and is counted. No heap after init().
-#include "boomrt/ecu/executive.hpp"
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "boomrt/can/rx_dispatcher.hpp"
 #include "boomrt/config/machine_config.hpp"
 #include "boomrt/core/boom.hpp"
+#include "boomrt/ecu/ecu_node.hpp"
 #include "boomrt/hal/in_process_bus.hpp"
 #include "boomrt/platform/tick.hpp"
 
@@ -24,10 +26,11 @@ namespace boomrt::loopbench {
 
 struct SyntheticTickCounters {
   std::uint64_t ticks = 0;
-  std::uint64_t samples_decoded = 0;      // complete joint-position samples at the ECU
-  std::uint64_t samples_missing = 0;      // ticks without a fresh sample
+  std::uint64_t samples_decoded = 0;      // ticks with a fresh joint-position sample at the ECU
+  std::uint64_t samples_missing = 0;      // ticks without one
   std::uint64_t position_mismatches = 0;  // decoded position off by more than the 1e-6 quantum
-  std::uint64_t wrenches_decoded = 0;     // complete CG wrench samples at the monitor
+  std::uint64_t set_points_sent = 0;      // SetPoint samples from the operator node
+  std::uint64_t wrenches_decoded = 0;     // complete CG wrench samples at the monitor (100 Hz)
   std::uint64_t wrench_mismatches = 0;    // decoded wrench off by more than half its quantum
   std::uint64_t send_failures = 0;
   std::uint64_t encode_failures = 0;
@@ -37,27 +40,30 @@ class SyntheticTick final : public platform::Tick {
  public:
   static constexpr int kJoints = 5;
   using Set = can::MessageSet<double, kJoints>;
+  using Node = ecu::EcuNode<double, kJoints>;
 
   SyntheticTick() noexcept;
 
-  // Builds the model and attaches the three nodes; false and error set on failure.
+  // Builds the models, configures the ECU node from the machine file and attaches
+  // the four bus nodes; false and error set on failure.
   bool init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error);
 
   platform::TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept override;
+  void on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept override;
 
   const SyntheticTickCounters& counters() const noexcept { return counters_; }
+  const Node& node() const noexcept { return node_; }
   // Keeps the optimiser from discarding the dynamics: a sum over every output.
   double checksum() const noexcept { return checksum_; }
 
  private:
-  void trajectory(double t_s, VecN<double, kJoints>& q, VecN<double, kJoints>& qd,
-                  VecN<double, kJoints>& qdd) const noexcept;
+  void trajectory(double t_s, VecN<double, kJoints>& q) const noexcept;
 
   Model<double, kJoints> model_{};
   truck::TruckModel<double> truck_{};
-  ecu::Executive<double, kJoints> executive_{};
-  ecu::TickInput<double, kJoints> exec_in_{};
-  ecu::TickOutput<double, kJoints> exec_out_{};
+  ecu::ExecutiveConfig<double, kJoints> config_{};
+  Node node_{};
+  Node::TxFrames tx_{};
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
 
@@ -68,19 +74,23 @@ class SyntheticTick final : public platform::Tick {
     std::uint64_t now_us_ = 0;
   };
   TickClock clock_{};
-  bool receivers_configured_ = false;
+  bool node_configured_ = false;
   hal::InProcessBus bus_;
   can::CanAddressing addressing_{};
   // Constructed in place by init() with their filters (std::optional: no heap).
   std::optional<hal::InProcessNode> sensor_;
+  std::optional<hal::InProcessNode> operator_;
   std::optional<hal::InProcessNode> ecu_;
   std::optional<hal::InProcessNode> monitor_;
-  can::RxDispatcher<double, kJoints> ecu_rx_{};
   can::RxDispatcher<double, kJoints> monitor_rx_{};
   std::array<can::Frame, 16> rx_frames_{};
+  can::CgWrench<double> wrench_sent_{};
   std::uint8_t position_counter_ = 0;
-  std::uint8_t wrench_counter_ = 0;
+  std::uint8_t set_point_counter_ = 0;
+  std::uint8_t set_point_sequence_ = 0;
+  std::uint64_t next_set_point_us_ = 0;
   std::uint64_t tick_index_ = 0;
+  std::uint32_t pending_overruns_ = 0;
   SyntheticTickCounters counters_{};
   double checksum_ = 0;
 };

@@ -1,7 +1,7 @@
-// The ECU tick over the in-process bus: positions in, CG wrench and heartbeat out,
-// stale input reported, no allocation over 100,000 ticks. The published wrench is
-// checked against statics (the boom's whole weight on the mount, nothing sideways),
-// not against the code that computed it.
+// The ECU tick over the in-process bus: positions in, joint commands, CG wrench,
+// heartbeat and status out, stale input reported, no allocation over 100,000 ticks.
+// The published wrench is checked against statics (the boom's whole weight on the
+// mount, nothing sideways), not against the code that computed it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,9 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "boomrt/config/executive_config.hpp"
 #include "boomrt/config/machine_config.hpp"
+#include "boomrt/truck/build_truck.hpp"
 #include "boomrt/hal/in_process_bus.hpp"
 #include "boomrt/platform/periodic_loop.hpp"
 #include "ecu_tick.hpp"
@@ -50,10 +52,17 @@ struct Rig {
                                hal::CanIdFilter st;
                                st.id = can::frame_id(Set::Status::kSpec, addressing, 0);
                                l.add(st);
+                               for (unsigned k = 0; k < Set::Commands::kSpec.frames; ++k) {
+                                 hal::CanIdFilter c;
+                                 c.id = can::frame_id(Set::Commands::kSpec, addressing, k);
+                                 l.add(c);
+                               }
                                return l;
                              }()};
   can::RxDispatcher<double, kJoints> monitor_rx{};
-  EcuExecutive executive{};
+  Model<double, kJoints> model{};
+  truck::TruckModel<double> truck_model{};
+  Node node{};
   std::unique_ptr<EcuTick> tick;
   double total_mass_kg = 0;
   double gravity = 0;
@@ -62,14 +71,25 @@ struct Rig {
     config::MachineConfig<kJoints> cfg;
     config::ConfigError err;
     if (!config::load_machine<kJoints>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err) ||
-        !config::build_model_from(cfg, executive.model, err)) {
+        !config::build_model_from(cfg, model, err)) {
       error = err.to_string();
+      return false;
+    }
+    truck::TruckField field = truck::TruckField::kNone;
+    if (truck::build_truck(cfg.truck, truck_model, &field) != truck::BuildStatus::kOk) {
+      error = truck::truck_field_key(field);
+      return false;
+    }
+    const ExecutiveConfigError e =
+        node.configure(model, truck_model, config::executive_config_from(cfg, model, 1e-3), addressing, 0);
+    if (e != ExecutiveConfigError::kOk) {
+      error = to_string(e);
       return false;
     }
     for (const auto& j : cfg.boom.joints) total_mass_kg += j.body.mass_kg;
     total_mass_kg += cfg.boom.payload.mass_kg;
     gravity = cfg.boom.gravity_mps2;
-    tick = std::make_unique<EcuTick>(ecu_node, executive, addressing, 0);
+    tick = std::make_unique<EcuTick>(ecu_node, node);
     monitor_rx.configure(addressing, can::RxConfig{}, 0);
     return true;
   }
@@ -82,7 +102,7 @@ class SensorThenEcu final : public platform::Tick {
     rig_.clock.now = now_us;
     if (sending) {
       can::JointPositions<double, kJoints> p;
-      p.position_rad_or_m = {0.4 + 1e-6 * static_cast<double>(n_ % 1000), 0.5, 0.3, 0.6, 0.2};
+      p.position_rad_or_m = {0.4, 0.5, 0.3, 0.6, 0.2};  // at rest
       std::array<can::Frame, Set::Positions::kSpec.frames> f{};
       can::encode_all<Set::Positions>(p, counter_, rig_.addressing, f);
       counter_ = can::next_alive_counter(counter_);
@@ -96,11 +116,12 @@ class SensorThenEcu final : public platform::Tick {
     if (rig_.monitor_rx.cg_wrench().poll(now_us) == can::E2EStatus::kOk) ++wrenches;
     if (rig_.monitor_rx.ecu_heartbeat().poll(now_us) == can::E2EStatus::kOk) ++heartbeats;
     if (rig_.monitor_rx.controller_status().poll(now_us) == can::E2EStatus::kOk) ++statuses;
+    if (rig_.monitor_rx.joint_commands().poll(now_us) == can::E2EStatus::kOk) ++commands;
     if (s == platform::TickStatus::kDegraded) ++degraded;
     return s;
   }
   bool sending = true;
-  std::uint64_t wrenches = 0, heartbeats = 0, statuses = 0, degraded = 0;
+  std::uint64_t wrenches = 0, heartbeats = 0, statuses = 0, commands = 0, degraded = 0;
 
  private:
   Rig& rig_;
@@ -109,7 +130,7 @@ class SensorThenEcu final : public platform::Tick {
   std::uint64_t n_ = 0;
 };
 
-TEST(EcuTick, PublishesTheStaticWrenchAndHeartbeatWithoutAllocating) {
+TEST(EcuTick, CommandsEveryTickAndPublishesTheStaticWrenchWithoutAllocating) {
   auto rig = std::make_unique<Rig>();
   std::string error;
   ASSERT_TRUE(rig->init(error)) << error;
@@ -138,8 +159,16 @@ TEST(EcuTick, PublishesTheStaticWrenchAndHeartbeatWithoutAllocating) {
   EXPECT_NEAR(w.force_N[2], -rig->total_mass_kg * rig->gravity, 1.0 + 1e-9);
   EXPECT_NEAR(w.force_N[0], 0.0, 1.0);
   EXPECT_NEAR(w.force_N[1], 0.0, 1.0);
-  EXPECT_EQ(rig->monitor_rx.ecu_heartbeat().value().state, can::NodeState::kInit);  // never actuates
+  // Valid input from the first tick: RUN after the estimator's settling ticks, holding
+  // the boom where it is with efforts on every tick.
+  EXPECT_EQ(rig->monitor_rx.ecu_heartbeat().value().state, can::NodeState::kOperational);
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().mode, can::ControllerMode::kActive);
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().fault_code, 0U);
   EXPECT_NEAR(static_cast<double>(tick.statuses), 1'000.0, 1.0);
+  EXPECT_EQ(tick.commands, 100'000U);
+  EXPECT_EQ(rig->monitor_rx.joint_commands().value().mode, can::CommandMode::kEffort);
+  // Holding still under gravity compensation: the lower boom carries the boom's moment.
+  EXPECT_GT(std::fabs(rig->monitor_rx.joint_commands().value().effort_Nm_or_N[1]), 1000.0);
   EXPECT_EQ(rig->monitor_rx.controller_status().value().overrun_count, 0U);
 }
 
@@ -158,7 +187,8 @@ TEST(EcuTick, OverrunsReachTheControllerStatusOnTheBus) {
   ASSERT_EQ(loop.run(tick, stop), platform::LoopExit::kTickLimit);
   ASSERT_GE(tick.statuses, 2U);
   EXPECT_EQ(rig->monitor_rx.controller_status().value().overrun_count, 5U);
-  EXPECT_EQ(rig->monitor_rx.controller_status().value().mode, can::ControllerMode::kInit);
+  // Reported to the fault machine as one overrun tick: below its burst limit.
+  EXPECT_EQ(rig->monitor_rx.controller_status().value().mode, can::ControllerMode::kActive);
 }
 
 TEST(EcuTick, StaleInputIsReportedAsDegraded) {
@@ -179,6 +209,8 @@ TEST(EcuTick, StaleInputIsReportedAsDegraded) {
   EXPECT_GE(tick.degraded, 85U);
   EXPECT_LE(tick.degraded, 92U);
   EXPECT_EQ(rig->tick->counters().stale_periods, tick.degraded);
+  // Stale for 100 ticks: HOLD (after 10 ticks), not yet FAULT (after 500 more).
+  EXPECT_EQ(rig->node.output().fault.state, control::SystemState::kHold);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // The loop's hot path allocates nothing: 100,000 fake-clock ticks under an
 // AllocationScope with a varying tick, and 20,000 with the loop benchmark's full tick
-// (RNE, wrenches, mass matrix, CAN encode -> in-process bus -> decode and back).
+// (the ECU node: CAN decode and E2E, the executive, encode -> in-process bus -> back).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -79,7 +79,14 @@ TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
   const loopbench::SyntheticTickCounters& k = tick->counters();
   EXPECT_EQ(k.ticks, kSyntheticTicks);
   EXPECT_EQ(k.samples_decoded, kSyntheticTicks);  // every sample crossed the bus and passed E2E
-  EXPECT_EQ(k.wrenches_decoded, kSyntheticTicks);
+  EXPECT_EQ(k.wrenches_decoded, kSyntheticTicks / 10);  // CgWrench at 100 Hz
+  // The operator's set points: one every 100 ms, a new target every 5 s; the first
+  // arrives in INIT and is refused, the three after it are accepted in RUN.
+  EXPECT_EQ(k.set_points_sent, kSyntheticTicks / 100);
+  EXPECT_EQ(tick->node().output().counters.set_points_refused, 1U);
+  EXPECT_EQ(tick->node().output().counters.set_points_accepted, 3U);
+  EXPECT_EQ(tick->node().output().fault.state, control::SystemState::kRun);
+  EXPECT_EQ(tick->node().counters().frames_rejected, 0U);
   EXPECT_EQ(k.position_mismatches, 0U);
   EXPECT_EQ(k.wrench_mismatches, 0U);
   EXPECT_EQ(k.send_failures, 0U);

@@ -1,6 +1,7 @@
 #include "boomrt/config/machine_config.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <sstream>
 #include <string_view>
@@ -339,12 +340,137 @@ bool read_truck(Reader& r, const toml::table& root, truck::TruckParams<double>& 
   return true;
 }
 
+// A per-joint array of numbers, each > 0 (optional: `out` kept when absent).
 template <int N>
-bool read_control(Reader& r, const toml::table& root, ControlSection<N>& control) {
+bool positive_per_joint(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+                        std::array<double, N>& out) {
+  if (t.get(key) == nullptr) return true;
+  std::array<double, N> v = out;
+  std::size_t got = 0;
+  if (!r.numbers(t, line, path, key, v.data(), N, got)) return false;
+  for (int i = 0; i < N; ++i) {
+    const double x = v[static_cast<std::size_t>(i)];
+    if (!(x > 0)) {
+      return r.fail(line_of(*t.get(key)), Reader::join(path, key) + "[" + std::to_string(i) + "]",
+                    "must be positive (got " + fmt(x) + ")");
+    }
+  }
+  out = v;
+  return true;
+}
+
+// An optional tick count, an integer in [1, max].
+bool ticks(Reader& r, const toml::table& t, const std::string& path, std::string_view key, std::uint32_t& out,
+           std::int64_t max = 100000000) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return true;
+  if (!n->is_integer()) return r.fail(line_of(*n), Reader::join(path, key), "expected an integer (ticks), got " + type_name(*n));
+  const std::int64_t v = n->as_integer()->get();
+  if (v < 1 || v > max) {
+    return r.fail(line_of(*n), Reader::join(path, key),
+                  "must be an integer in [1, " + std::to_string(max) + "] (got " + std::to_string(v) + ")");
+  }
+  out = static_cast<std::uint32_t>(v);
+  return true;
+}
+
+bool optional_positive(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+                       double& out) {
+  return t.get(key) == nullptr || r.positive(t, line, path, key, out);
+}
+
+template <int N>
+bool read_control_estimator(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+  const toml::table* t = r.table(control, control_line, "control", "estimator", false);
+  if (t == nullptr) return true;
+  const int line = line_of(*t);
+  const std::string path = "control.estimator";
+  if (!r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects"}) ||
+      !positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) ||
+      !positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) ||
+      !ticks(r, *t, path, "max_rejects", c.estimator_max_rejects)) {
+    return false;
+  }
+  return true;
+}
+
+template <int N>
+bool read_control_reference(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+  const toml::table* t = r.table(control, control_line, "control", "reference", false);
+  if (t == nullptr) return true;
+  const int line = line_of(*t);
+  const std::string path = "control.reference";
+  return r.only_keys(*t, path, {"qd_max", "qdd_max"}) && positive_per_joint<N>(r, *t, line, path, "qd_max", c.qd_max) &&
+         positive_per_joint<N>(r, *t, line, path, "qdd_max", c.qdd_max);
+}
+
+template <int N>
+bool read_control_envelope(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+  const toml::table* t = r.table(control, control_line, "control", "envelope", false);
+  if (t == nullptr) return true;
+  const int line = line_of(*t);
+  const std::string path = "control.envelope";
+  if (!r.only_keys(*t, path, {"warning_margin", "limit_margin", "lookahead"})) return false;
+  if (t->get("warning_margin") && !r.number(*t, line, path, "warning_margin", c.warning_margin)) return false;
+  if (t->get("limit_margin") && !r.number(*t, line, path, "limit_margin", c.limit_margin)) return false;
+  if (t->get("lookahead") && !non_negative(r, *t, line, path, "lookahead", c.lookahead)) return false;
+  if (!(c.warning_margin > c.limit_margin)) {
+    const char* key = t->get("warning_margin") ? "warning_margin" : "limit_margin";
+    return r.fail(line_of(*t->get(key)), Reader::join(path, key),
+                  "warning_margin (" + fmt(c.warning_margin) + ") must exceed limit_margin (" + fmt(c.limit_margin) +
+                      ")");
+  }
+  return true;
+}
+
+template <int N>
+bool read_control_fault(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+  const toml::table* t = r.table(control, control_line, "control", "fault", false);
+  if (t == nullptr) return true;
+  const std::string path = "control.fault";
+  control::FaultConfig& f = c.fault;
+  if (!(r.only_keys(*t, path, {"startup_timeout_ticks", "init_valid_ticks", "stale_after_ticks",
+                               "recover_valid_ticks", "hold_max_ticks", "overrun_window_ticks", "overrun_limit"}) &&
+        ticks(r, *t, path, "startup_timeout_ticks", f.startup_timeout_ticks) &&
+        ticks(r, *t, path, "init_valid_ticks", f.init_valid_ticks) &&
+        ticks(r, *t, path, "stale_after_ticks", f.stale_after_ticks) &&
+        ticks(r, *t, path, "recover_valid_ticks", f.recover_valid_ticks) &&
+        ticks(r, *t, path, "hold_max_ticks", f.hold_max_ticks) &&
+        ticks(r, *t, path, "overrun_window_ticks", f.overrun_window_ticks,
+              control::FaultMonitor::kMaxOverrunWindowTicks) &&
+        ticks(r, *t, path, "overrun_limit", f.overrun_limit))) {
+    return false;
+  }
+  // The state machine's own consistency rules, blamed on the key that breaks them.
+  const control::FaultConfigError e = control::validate(f);
+  if (e == control::FaultConfigError::kOk) return true;
+  const char* key = e == control::FaultConfigError::kOverrunLimitTooLarge   ? "overrun_limit"
+                    : e == control::FaultConfigError::kInitNotBeforeTimeout ? "init_valid_ticks"
+                                                                            : "overrun_window_ticks";
+  if (t->get(key) == nullptr) key = e == control::FaultConfigError::kInitNotBeforeTimeout ? "startup_timeout_ticks"
+                                                                                         : "overrun_window_ticks";
+  const toml::node* n = t->get(key);
+  return r.fail(n ? line_of(*n) : line_of(*t), Reader::join(path, key), control::to_string(e));
+}
+
+template <int N>
+bool read_control(Reader& r, const toml::table& root, MachineConfig<N>& cfg) {
+  ControlSection<N>& control = cfg.control;
   const toml::table* t = r.table(root, 1, "", "control", true);
   if (t == nullptr) return false;
   const int line = line_of(*t);
-  if (!r.only_keys(*t, "control", {"kp", "kd"})) return false;
+  if (!r.only_keys(*t, "control", {"law", "kp", "kd", "effort_max", "ct_natural_frequency", "estimator",
+                                   "reference", "envelope", "fault"})) {
+    return false;
+  }
+  if (const toml::node* law = t->get("law")) {
+    std::string name;
+    if (!r.string(*t, line, "control", "law", name)) return false;
+    if (!ecu::controller_kind_from(name.c_str(), control.law)) {
+      return r.fail(line_of(*law), "control.law",
+                    "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"" + name + "\"");
+    }
+  }
   std::size_t got = 0;
   if (!r.numbers(*t, line, "control", "kp", control.kp.data(), N, got)) return false;
   if (!r.numbers(*t, line, "control", "kd", control.kd.data(), N, got)) return false;
@@ -356,7 +482,16 @@ bool read_control(Reader& r, const toml::table& root, ControlSection<N>& control
                     "gains must not be negative");
     }
   }
-  return true;
+  // Reference rate limits default by joint type.
+  for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
+    const bool prismatic = cfg.boom.joints[k].type == JointType::kPrismatic;
+    control.qd_max[k] = prismatic ? 0.2 : 0.5;
+    control.qdd_max[k] = prismatic ? 0.4 : 1.0;
+  }
+  return positive_per_joint<N>(r, *t, line, "control", "effort_max", control.effort_max) &&
+         optional_positive(r, *t, line, "control", "ct_natural_frequency", control.ct_natural_frequency) &&
+         read_control_estimator<N>(r, *t, line, control) && read_control_reference<N>(r, *t, line, control) &&
+         read_control_envelope<N>(r, *t, line, control) && read_control_fault<N>(r, *t, line, control);
 }
 
 }  // namespace
@@ -433,7 +568,7 @@ bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& e
   }
 
   if (!read_truck(r, root, cfg.truck, cfg.stability)) return false;
-  if (!read_control<N>(r, root, cfg.control)) return false;
+  if (!read_control<N>(r, root, cfg)) return false;
 
   // The core's own validation is the last word (it sees the merged model).
   Model<double, N> model;

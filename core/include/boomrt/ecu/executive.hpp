@@ -42,6 +42,25 @@ inline const char* to_string(ControllerKind k) {
   return "?";
 }
 
+// The inverse of to_string(ControllerKind): false (and `out` untouched) for any
+// other name.
+inline bool controller_kind_from(const char* name, ControllerKind& out) {
+  const ControllerKind kinds[] = {ControllerKind::kPd, ControllerKind::kPdGravity, ControllerKind::kComputedTorque};
+  for (const ControllerKind k : kinds) {
+    const char* a = to_string(k);
+    const char* b = name;
+    while (*a != '\0' && *a == *b) {
+      ++a;
+      ++b;
+    }
+    if (*a == '\0' && *b == '\0') {
+      out = k;
+      return true;
+    }
+  }
+  return false;
+}
+
 template <typename S, int N>
 struct ExecutiveConfig {
   S dt_s = S(0.001);

@@ -8,15 +8,42 @@
 
 #include "boomrt/config/config_error.hpp"
 #include "boomrt/core/model.hpp"
+#include "boomrt/ecu/executive.hpp"
 #include "boomrt/truck/params.hpp"
 #include "boomrt/truck/stability.hpp"
 
 namespace boomrt::config {
 
 template <int N>
+constexpr std::array<double, N> filled(double v) {
+  std::array<double, N> a{};
+  for (auto& x : a) x = v;
+  return a;
+}
+
+// [control] and its optional sub-tables; every key but kp and kd is optional, with
+// the defaults below (docs/control.md). Units: rad or m per joint type.
+template <int N>
 struct ControlSection {
+  ecu::ControllerKind law = ecu::ControllerKind::kPdGravity;  // law = "pd" | "pd-gravity" | "computed-torque"
   std::array<double, N> kp{};
   std::array<double, N> kd{};
+  std::array<double, N> effort_max = filled<N>(2.0e5);  // [N m] or [N]
+  double ct_natural_frequency = 6.0;         // computed torque: error dynamics wn [rad/s], zeta = 1
+  // [control.estimator]
+  std::array<double, N> estimator_bandwidth = filled<N>(20.0);  // [Hz]
+  std::array<double, N> estimator_max_step = filled<N>(0.05);   // largest plausible innovation
+  std::uint32_t estimator_max_rejects = 50;     // rejections in a row -> joint lost
+  // [control.reference]; 0 = the joint type's default: 0.5 rad/s, 1 rad/s^2
+  // (0.2 m/s, 0.4 m/s^2 prismatic)
+  std::array<double, N> qd_max{};
+  std::array<double, N> qdd_max{};
+  // [control.envelope], centre-of-pressure margins [m] and the prediction horizon [s]
+  double warning_margin = 0.30;
+  double limit_margin = 0.10;
+  double lookahead = 0.5;
+  // [control.fault], tick counts
+  control::FaultConfig fault{};
 };
 
 template <int N>
