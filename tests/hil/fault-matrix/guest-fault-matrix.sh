@@ -1,0 +1,264 @@
+#!/bin/sh
+# /init of the fault-matrix guest (tests/hil/run-fault-matrix.sh): sets up vcan0 as
+# guest-init.sh does, then runs each case with the plant (`boomrt sim --can vcan0`)
+# and `boomrt-ecu` as two processes, the harness (fm-act) doing what the plant cannot
+# (vcan0 down/up, SIGSTOP/SIGCONT of the ECU), judges each run from its run.csv and
+# summary.json, and powers off. Every case ends in one BOOMRT_FM line, the whole
+# run in one BOOMRT_HIL_RESULT line, which the host reads.
+# Kernel command line: boomrt_fm_rate=HZ (control rate of both programs, default
+# 1000), boomrt_fm_only=CASE[,CASE] (run only these), boomrt_fm_margin_ms=MS (TCG
+# jitter allowance on every reaction bound, default 60).
+/bin/busybox --install -s /bin
+export PATH=/bin:/usr/bin
+export LD_LIBRARY_PATH=/lib/aarch64-linux-gnu
+mount -t proc proc /proc
+mount -t sysfs sysfs /sys
+mount -t devtmpfs devtmpfs /dev 2>/dev/null
+mkdir -p /tmp && mount -t tmpfs tmpfs /tmp
+ip link set lo up
+fail_setup() {
+  echo "BOOMRT_HIL_RESULT pass=0 fail=1 total=1 setup_error=$1"
+  poweroff -f
+}
+for m in can can-raw can-dev vcan; do
+  insmod "/lib/modules/$m.ko" || fail_setup "insmod_$m"
+done
+ip link add dev vcan0 type vcan || fail_setup vcan_create
+ip link set vcan0 up || fail_setup vcan_up
+cmdline_value() { sed -n "s/.*$1=\\([^ ]*\\).*/\\1/p" /proc/cmdline; }
+rate="$(cmdline_value boomrt_fm_rate)"; rate="${rate:-1000}"
+only="$(cmdline_value boomrt_fm_only)"
+margin_ms="$(cmdline_value boomrt_fm_margin_ms)"; margin_ms="${margin_ms:-60}"
+echo "BOOMRT_HIL guest: $(uname -r), $(nproc) CPUs, vcan0 up, rate ${rate} Hz, margin ${margin_ms} ms"
+
+# The fault state machine's reaction times: control::FaultConfig defaults
+# (config/f450_boom.toml sets no [control.fault]); ControllerStatus goes out at
+# 10 Hz (ecu::kEcuStatusPeriodUs), so the plant sees a state up to 100 ms late.
+STALE_TICKS=10; RECOVER_TICKS=5; ESTIMATOR_LOST_TICKS=50; STARTUP_TICKS=2000; OVERRUN_LIMIT=5
+STATUS_MS=100; CMD_TIMEOUT_MS=20; HOLD_TOL=0.02
+dt="$(awk -v r="$rate" 'BEGIN { printf "%.9g", 1 / r }')"
+ms_of_ticks() { awk -v n="$1" -v r="$rate" 'BEGIN { printf "%.1f", n * 1000 / r }'; }
+# $1 <= $2 (floats)
+le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
+json_num() { grep -o "\"$2\":[^,}]*" "$1" | head -n 1 | cut -d: -f2; }
+json_str() { grep -o "\"$2\":\"[^\"]*\"" "$1" | head -n 1 | cut -d: -f2 | tr -d '"'; }
+
+pass=0; failn=0; total=0
+ECU_PID=""
+start_ecu() {  # $1 out dir, $2 seconds
+  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --rate "$rate" --seconds "$2" \
+    >"$1/ecu.out" 2>"$1/ecu.log" &
+  ECU_PID=$!
+}
+stop_ecu() {  # $1 out dir
+  kill -CONT "$ECU_PID" 2>/dev/null
+  kill -TERM "$ECU_PID" 2>/dev/null
+  wait "$ECU_PID" 2>/dev/null
+  # "loop: T ticks at R Hz, K overruns (skipped releases) in M ticks, ..." -> M/K
+  ECU_OVERRUNS="$(sed -n 's/^loop: \([0-9]*\) ticks.* \([0-9]*\) overruns (skipped releases) in \([0-9]*\) ticks.*/\3_ticks_\2_skipped_of_\1/p' "$1/ecu.log" | head -n 1)"
+  ECU_STATE="$(sed -n 's/.*state \([a-zA-Z-]*\).*/\1/p' "$1/ecu.log" | tail -n 1)"
+}
+wanted() { [ -z "$only" ] || echo ",$only," | grep -q ",$1,"; }
+
+# One case: the ECU, the plant and the harness's actions, then the judgement.
+#  $1 case  $2 expected reaction: hold | fault | none | actuators
+#  $3 bound on detection [ms from the fault's start] for hold/fault, on the actuators'
+#     hold for actuators  $4 expected fault code (fault only, "" = any)
+#  $5 recovery expected: yes | no   $6.. fm-act actions (with PID for the ECU's pid)
+run_case() {
+  c="$1"; expect="$2"; bound_ms="$3"; want_code="$4"; want_rec="$5"; shift 5
+  wanted "$c" || return 0
+  total=$((total + 1))
+  out="/tmp/out/$c"; mkdir -p "$out"
+  scen="/fm/cases/$c.toml"
+  dur="$(sed -n 's/^duration = //p' "$scen")"
+  t_case=$(date +%s)
+  # The plant first (its t = 0 is 100 ms after its set-up), the ECU at once after:
+  # the ECU's start-up timeout (2 s) must not run out while the plant loads.
+  /fm/boomrt sim --can vcan0 --scenario "$scen" --config /fm/f450_boom.toml --rate "$rate" \
+    --out "$out" --no-plots >"$out/sim.out" 2>"$out/sim.log" &
+  sim_pid=$!
+  start_ecu "$out" "$(awk -v d="$dur" 'BEGIN { print d + 30 }')"
+  act_pid=""
+  if [ $# -gt 0 ]; then
+    acts=""
+    for a in "$@"; do acts="$acts $(echo "$a" | sed "s/PID/$ECU_PID/")"; done
+    # shellcheck disable=SC2086
+    /fm/fm-act vcan0 $acts >"$out/act.out" 2>"$out/act.log" &
+    act_pid=$!
+  fi
+  wait "$sim_pid"; sim_rc=$?
+  if [ -n "$act_pid" ]; then wait "$act_pid"; act_rc=$?; else act_rc=0; fi
+  ip link set vcan0 up
+  stop_ecu "$out"
+  judge_case "$c" "$expect" "$bound_ms" "$want_code" "$want_rec" "$sim_rc" "$act_rc" "$(( $(date +%s) - t_case ))"
+}
+
+judge_case() {
+  c="$1"; expect="$2"; bound_ms="$3"; want_code="$4"; want_rec="$5"; sim_rc="$6"; act_rc="$7"; wall_case="$8"
+  out="/tmp/out/$c"; s="$out/summary.json"; why=""
+  if [ "$sim_rc" -ne 0 ] || [ ! -s "$s" ] || [ ! -s "$out/run.csv" ]; then
+    why="plant_exit_$sim_rc/no_outputs"
+    echo "BOOMRT_FM_LOG $c sim.log: $(tail -n 5 "$out/sim.log" | tr '\n' '|')"
+    echo "BOOMRT_FM_LOG $c ecu.log: $(tail -n 5 "$out/ecu.log" | tr '\n' '|')"
+    echo "BOOMRT_FM case=$c pass=0 why=$why"
+    failn=$((failn + 1)); return
+  fi
+  [ "$act_rc" -eq 0 ] || why="$why harness_exit_$act_rc"
+  echo "BOOMRT_FM_SUMMARY $c $(cat "$s")"
+  [ -s "$out/act.out" ] && echo "BOOMRT_FM_ACT $c $(tr '\n' ' ' <"$out/act.out")"
+  fstart="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"start_s":[^,]*' | head -n 1 | cut -d: -f2)"
+  fend="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"end_s":[^,]*' | head -n 1 | cut -d: -f2)"
+  fstart="${fstart:-0}"; fend="${fend:-0}"
+  j="$(awk -F, -v start="$fstart" -v end="$fend" -v dt="$dt" -f /fm/judge-case.awk "$out/run.csv")"
+  echo "BOOMRT_FM_RUN $c $j"
+  get() { echo "$j" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
+  rows="$(get rows)"; badrows="$(get badrows)"; tgaps="$(get tgaps)"
+  csv_rows="$(json_num "$s" csv_rows)"; interrupted="$(json_num "$s" interrupted)"
+  sim_s="$(json_num "$s" simulated_s)"; wall_s="$(json_num "$s" wall_time_s)"
+  driven="$(grep -o '"driven_while_not_running_periods":[^,}]*' "$s" | head -n 1 | cut -d: -f2)"
+  plant_det="$(grep -o '"detected_after_ms":[^,}]*' "$s" | head -n 1 | cut -d: -f2)"
+  plant_reac="$(grep -o '"reaction":"[^"]*"' "$s" | head -n 1 | cut -d: -f2 | tr -d '"')"
+  expected_rows="$(awk -v d="$(json_num "$s" duration_s)" -v r="$rate" 'BEGIN { printf "%d", d * r + 1.5 }')"
+  # Nothing logged is lost: one complete row per period, as many as the summary says.
+  [ "$rows" = "$expected_rows" ] && [ "$rows" = "$(printf '%.0f' "$csv_rows")" ] || why="$why rows_${rows}_of_${expected_rows}"
+  [ "$badrows" = 0 ] || why="$why incomplete_rows_$badrows"
+  [ "$tgaps" = 0 ] || why="$why time_gaps_$tgaps"
+  [ "$interrupted" = false ] || why="$why interrupted"
+  [ "$(get run_before)" = 1 ] || [ "$c" = startup-no-sensors ] || why="$why ecu_not_running_before_fault"
+  det_t="$(get det_t)"; fault_t="$(get fault_t)"; rec_t="$(get rec_t)"; act_t="$(get act_t)"
+  det_ms="$(awk -v t="$det_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
+  fault_ms="$(awk -v t="$fault_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
+  act_ms="$(awk -v t="$act_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
+  rec="no"; [ "$rec_t" != "-1.0000" ] && rec="yes, at $(awk -v t="$rec_t" 'BEGIN { printf "%.2f", t }') s"
+  reaction="none"
+  case "$(get det_mode)" in 3) reaction=HOLD ;; 5) reaction=FAULT ;; 0) reaction=INIT ;; -1) reaction=silent ;; esac
+  [ "$fault_t" != "-1.0000" ] && [ "$reaction" = HOLD ] && reaction="HOLD->FAULT"
+  code="$(get fault_code)"
+  case "$expect" in
+    hold)
+      [ "$reaction" = HOLD ] || why="$why reaction_${reaction}_not_HOLD"
+      [ "$det_ms" != "-" ] && le "$det_ms" "$bound_ms" || why="$why detected_${det_ms}ms_over_${bound_ms}ms" ;;
+    fault)
+      [ "$fault_ms" != "-" ] || why="$why no_FAULT"
+      [ "$fault_ms" != "-" ] && { le "$fault_ms" "$bound_ms" || why="$why fault_${fault_ms}ms_over_${bound_ms}ms"; }
+      [ -z "$want_code" ] || [ "$code" = "$want_code" ] || why="$why fault_code_${code}_not_${want_code}"
+      [ "$(get effort_nr)" = 0 ] || why="$why effort_while_fault_$(get effort_nr)" ;;
+    none|actuators)
+      [ "$det_ms" = "-" ] || why="$why ecu_reacted_${reaction}_at_${det_ms}ms" ;;
+  esac
+  if [ "$expect" = actuators ]; then
+    # The ECU cannot say anything while it is stopped: the boom's actuators hold on
+    # their own when commands stop (20 ms timeout).
+    [ "$act_ms" != "-" ] && le "$act_ms" "$bound_ms" || why="$why actuators_held_${act_ms}ms_over_${bound_ms}ms"
+  fi
+  case "$want_rec" in
+    yes) [ "$rec" != no ] || why="$why not_recovered" ;;
+    no) [ "$rec" = no ] || why="$why recovered_from_latched_fault" ;;
+  esac
+  # Held or stopped, never driven by stale data.
+  [ "$(printf '%.0f' "${driven:-0}")" = 0 ] || why="$why driven_while_not_running_${driven}"
+  le "$(get held_disp)" "$HOLD_TOL" || why="$why moved_$(get held_disp)_while_not_running"
+  realtime="$(awk -v w="$wall_s" -v s="$sim_s" 'BEGIN { printf "%.2f", w / s }')"
+  shown_det="$det_ms ms"; [ "$det_ms" = "-" ] && shown_det="-"
+  [ "$expect" = fault ] && [ "$reaction" = "HOLD->FAULT" ] && shown_det="$det_ms ms (FAULT $fault_ms ms)"
+  [ "$expect" = actuators ] && shown_det="- (actuators held $act_ms ms)"
+  shown_reac="$reaction"; [ "$expect" = fault ] && shown_reac="$reaction code $code"
+  p=1; [ -z "$why" ] || p=0
+  echo "BOOMRT_FM case=$c pass=$p detected=\"$shown_det\" reaction=\"$shown_reac\" recovered=\"$rec\" plant_detected_ms=${plant_det} plant_reaction=${plant_reac} driven=${driven} held_disp=$(get held_disp) fault_disp=$(get flt_disp) rows=$rows wall_over_sim=$realtime ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$wall_case why=\"${why# }\""
+  if [ "$p" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
+}
+
+# Start-up with no sensors: boomrt-ecu alone; its ControllerStatus (0x18FF0380, mode
+# in the high nibble of byte 1) must go INIT -> FAULT(startup timeout, code 1) after
+# startup_timeout_ticks, never actuating (JointCommands 0x18FF2080.., mode byte).
+# Then the plant connects: the FAULT is latched, the boom is never driven.
+startup_case() {
+  c=startup-no-sensors
+  wanted "$c" || return 0
+  total=$((total + 1))
+  out="/tmp/out/$c"; mkdir -p "$out"
+  t_case=$(date +%s)
+  candump -L vcan0,18FF0380:1FFFFFFF >"$out/status.log" 2>/dev/null &
+  dump_pid=$!
+  sleep 0.3
+  start_ecu "$out" 60
+  until_s="$(awk -v n="$STARTUP_TICKS" -v r="$rate" 'BEGIN { printf "%.0f", n / r + 1.5 }')"
+  sleep "$until_s"
+  /fm/boomrt sim --can vcan0 --scenario /fm/cases/$c.toml --config /fm/f450_boom.toml --rate "$rate" \
+    --out "$out" --no-plots >"$out/sim.out" 2>"$out/sim.log"
+  sim_rc=$?
+  kill "$dump_pid" 2>/dev/null; wait "$dump_pid" 2>/dev/null
+  stop_ecu "$out"
+  # (t) vcan0 18FF0380#XXYY...: mode = high nibble of byte 1.
+  st="$(awk '{ t = substr($1, 2, length($1) - 2) + 0; split($3, p, "#"); m = index("0123456789ABCDEF", toupper(substr(p[2], 3, 1))) - 1;
+               if (first == "") first = t; if (m == 5 && ft == "") ft = t; if (m == 2) ran = 1; n++ }
+             END { printf "%.6f %s %d %d", first, ft == "" ? "" : sprintf("%.6f", ft), ran, n }' "$out/status.log")"
+  echo "BOOMRT_FM_RUN $c status_frames (first_t fault_t ran count): $st"
+  echo "BOOMRT_FM_LOG $c status changes: $(awk '{ print $1, "mode=" substr($3, 12, 1), $3 }' "$out/status.log" | uniq -f 1 -w 7 | head -n 6 | tr '\n' '|')"
+  first_t="$(echo "$st" | cut -d' ' -f1)"; fault_t="$(echo "$st" | cut -d' ' -f2)"; ran="$(echo "$st" | cut -d' ' -f3)"
+  startup_why=""
+  if [ -z "$fault_t" ] || [ -z "$first_t" ]; then
+    startup_why="no_FAULT_status"
+    STARTUP_DET="-"
+  else
+    STARTUP_DET="$(awk -v a="$first_t" -v b="$fault_t" 'BEGIN { printf "%.0f", (b - a) * 1000 }')"
+    lo="$(awk -v n="$STARTUP_TICKS" -v r="$rate" -v s="$STATUS_MS" 'BEGIN { printf "%.0f", n * 1000 / r - s }')"
+    hi="$(awk -v n="$STARTUP_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$margin_ms" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
+    { le "$lo" "$STARTUP_DET" && le "$STARTUP_DET" "$hi"; } || startup_why="startup_fault_${STARTUP_DET}ms_not_in_${lo}..${hi}"
+  fi
+  [ "$ran" = 0 ] || startup_why="$startup_why ran_without_sensors"
+  STARTUP_WHY="$startup_why"
+  judge_startup "$sim_rc" "$(( $(date +%s) - t_case ))"
+}
+
+judge_startup() {
+  c=startup-no-sensors; out="/tmp/out/$c"; s="$out/summary.json"; why="$STARTUP_WHY"
+  if [ "$1" -ne 0 ] || [ ! -s "$s" ]; then
+    echo "BOOMRT_FM case=$c pass=0 why=\"plant_exit_$1 $why\""; failn=$((failn + 1)); return
+  fi
+  echo "BOOMRT_FM_SUMMARY $c $(cat "$s")"
+  j="$(awk -F, -v start=0 -v end="$(json_num "$s" duration_s)" -v dt="$dt" -f /fm/judge-case.awk "$out/run.csv")"
+  echo "BOOMRT_FM_RUN $c $j"
+  get() { echo "$j" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
+  rows="$(get rows)"
+  expected_rows="$(awk -v d="$(json_num "$s" duration_s)" -v r="$rate" 'BEGIN { printf "%d", d * r + 1.5 }')"
+  [ "$rows" = "$expected_rows" ] && [ "$(get badrows)" = 0 ] && [ "$(get tgaps)" = 0 ] || why="$why rows_${rows}_of_${expected_rows}"
+  # The plant saw only FAULT (code 1) and the actuators were never given effort.
+  [ "$(get det_mode)" = 5 ] && [ "$(get fault_code)" = 1 ] || why="$why plant_saw_mode_$(get det_mode)_code_$(get fault_code)"
+  effort="$(json_num "$s" effort_periods)"
+  [ "$(printf '%.0f' "$effort")" = 0 ] || why="$why effort_periods_$effort"
+  [ "$(json_str "$s" ecu_final_mode)" = fault ] || why="$why final_mode_$(json_str "$s" ecu_final_mode)"
+  le "$(get flt_disp)" "$HOLD_TOL" || why="$why moved_$(get flt_disp)"
+  p=1; [ -z "$why" ] || p=0
+  echo "BOOMRT_FM case=$c pass=$p detected=\"${STARTUP_DET} ms\" reaction=\"INIT->FAULT code 1\" recovered=\"no (latched)\" driven=0 effort_periods=$effort fault_disp=$(get flt_disp) rows=$rows ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$2 why=\"${why# }\""
+  if [ "$p" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
+}
+
+M="$margin_ms"
+hold_bound="$(awk -v n="$STALE_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
+lost_bound="$(awk -v n="$ESTIMATOR_LOST_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
+# Bus down 300 ms: the ECU's HOLD can only be seen once the bus is back.
+bus_bound="$(awk -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", 300 + s + m }')"
+act_bound="$(awk -v t="$CMD_TIMEOUT_MS" -v r="$rate" -v m="$M" 'BEGIN { printf "%.0f", t + 2000 / r + m }')"
+# Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th (5th) ends at 0.64 s.
+burst_bound="$(awk -v s="$STATUS_MS" -v m="$M" -v r="$rate" 'BEGIN { printf "%.0f", 640 + 2000 / r + s + m }')"
+echo "BOOMRT_HIL bounds [ms]: hold $hold_bound, estimator-lost fault $lost_bound, bus-down $bus_bound, actuators $act_bound, overrun burst $burst_bound (ticks of $(ms_of_ticks 1) ms + ${STATUS_MS} ms status period + ${M} ms margin)"
+
+mkdir -p /tmp/out
+t_all=$(date +%s)
+startup_case
+run_case sensor-silence hold "$hold_bound" "" yes
+run_case frozen-counter hold "$hold_bound" "" yes
+run_case counter-jump hold "$hold_bound" "" yes
+run_case crc-corruption hold "$hold_bound" "" yes
+run_case angle-jump fault "$lost_bound" 4 no
+run_case command-flood none 0 "" any
+run_case bus-down hold "$bus_bound" "" yes 1.0:down 1.3:up
+run_case ecu-stall actuators "$act_bound" "" any 1.0:stop:PID 1.1:cont:PID
+run_case overrun-burst fault "$burst_bound" 3 no \
+  1.0:stop:PID 1.04:cont:PID 1.15:stop:PID 1.19:cont:PID 1.3:stop:PID 1.34:cont:PID \
+  1.45:stop:PID 1.49:cont:PID 1.6:stop:PID 1.64:cont:PID 1.75:stop:PID 1.79:cont:PID
+echo "BOOMRT_HIL guest: matrix took $(( $(date +%s) - t_all )) s"
+echo "BOOMRT_HIL_RESULT pass=$pass fail=$failn total=$total"
+poweroff -f

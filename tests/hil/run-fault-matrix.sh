@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# End-to-end fault injection over vcan (issue 6 item 6), one command:
+#   tests/hil/run-fault-matrix.sh [--write-results] [CASE[,CASE..]]
+# Cross-builds `boomrt` (the plant) and `boomrt-ecu` for aarch64 and the static
+# fm-act harness tool, packs them with the case scenarios (tests/hil/fault-matrix/)
+# into an initramfs, boots the Debian arm64 kernel with vcan under
+# qemu-system-aarch64 (TCG, 2 vCPUs) and runs every case in the guest: the plant and
+# boomrt-ecu as two processes talking only over vcan0, the fault injected by the
+# plant (sensor silence, frozen counter, counter jump, CRC corruption, angle jump,
+# command flood) or by the harness (vcan0 down/up, SIGSTOP/SIGCONT of the ECU, the
+# ECU started without sensors). Prints the fault matrix; with --write-results also
+# writes it to tests/hil/fault-matrix/RESULTS.md (else to the build folder).
+# The guest's BOOMRT_HIL_RESULT line becomes this script's exit code.
+# env: BOOMRT_CACHE (downloads, default ~/.cache/boomrt), BOOMRT_FM_BUILD (build
+#      folder, default build/hil-fault-aarch64), BOOMRT_FM_RATE (control rate of
+#      both programs in the guest, default 1000 Hz), BOOMRT_FM_MARGIN_MS (TCG jitter
+#      allowance on each reaction bound, default 60), BOOMRT_FM_TIMEOUT (seconds for
+#      the VM, default 900), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
+#      build folder), BOOMRT_JOBS.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+write_results=0
+only=""
+for a in "$@"; do
+  case "$a" in
+    --write-results) write_results=1 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -*) echo "run-fault-matrix: unknown option $a" >&2; exit 2 ;;
+    *) only="$a" ;;
+  esac
+done
+export BOOMRT_CACHE="${BOOMRT_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/boomrt}"
+jobs="${BOOMRT_JOBS:-2}"
+build="${BOOMRT_FM_BUILD:-$root/build/hil-fault-aarch64}"
+rate="${BOOMRT_FM_RATE:-1000}"
+margin="${BOOMRT_FM_MARGIN_MS:-60}"
+timeout_s="${BOOMRT_FM_TIMEOUT:-900}"
+log() { echo "fault-matrix: $*" >&2; }
+start=$(date +%s)
+
+"$root/scripts/install-deps.sh" hil >&2
+guest="$("$here/fetch-guest.sh" | tail -n 1)"
+# shellcheck disable=SC1091
+. "$guest/paths.env"
+kernel="$KERNEL_DIR/boot/vmlinuz-$KERNEL_VERSION"
+[ -f "$kernel" ] || { log "kernel image $kernel missing"; echo "stage: hil-fault-matrix FAIL (no kernel)"; exit 1; }
+
+if [ "${BOOMRT_FM_SKIP_BUILD:-0}" = 1 ]; then
+  log "BOOMRT_FM_SKIP_BUILD=1: using the programs already built in $build"
+else
+  log "cross-building boomrt and boomrt-ecu for aarch64 in $build"
+  cmake -S "$root" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$root/toolchains/aarch64-linux-gnu.cmake" \
+    -DCMAKE_BUILD_TYPE=Release -DBOOMRT_WERROR=ON -DBOOMRT_BUILD_BENCH=OFF -DBOOMRT_BUILD_TESTS=OFF \
+    "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null
+  cmake --build "$build" --target boomrt boomrt-ecu -j "$jobs" >/dev/null
+fi
+sim_bin="$build/sim/boomrt"; ecu_bin="$build/platform/boomrt-ecu"
+mkdir -p "$build/fault-matrix"
+act_bin="$build/fault-matrix/fm-act"
+aarch64-linux-gnu-gcc -static -O2 -std=c11 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror \
+  -o "$act_bin" "$here/fault-matrix/fm_act.c"
+initrd="$build/fault-matrix/initrd.gz"
+"$here/build-fault-initramfs.sh" "$guest" "$sim_bin" "$ecu_bin" "$act_bin" "$initrd"
+
+append="console=ttyAMA0 panic=-1 quiet boomrt_fm_rate=$rate boomrt_fm_margin_ms=$margin"
+[ -n "$only" ] && append="$append boomrt_fm_only=$only"
+out="$build/fault-matrix/console.log"
+log "booting (2 vCPUs, 1 GiB, timeout ${timeout_s}s); console log: $out"
+t_boot=$(date +%s)
+rc=0
+timeout --kill-after=10 "$timeout_s" qemu-system-aarch64 -M virt -cpu cortex-a72 -smp 2 -m 1024 \
+  -nographic -no-reboot -monitor none -serial stdio -accel tcg,thread=multi -nic none \
+  -kernel "$kernel" -initrd "$initrd" -append "$append" </dev/null >"$out" 2>&1 || rc=$?
+vm_s=$(( $(date +%s) - t_boot ))
+if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
+  log "guest did not power off within ${timeout_s}s: killed"
+fi
+
+# The matrix, from the guest's BOOMRT_FM lines.
+field() { sed -n "s/.* $1=\"\\([^\"]*\\)\".*/\\1/p; t; s/.* $1=\\([^ ]*\\).*/\\1/p" <<<"$2"; }
+table="$(mktemp)"; trap 'rm -f "$table"' EXIT
+{
+  echo "| case | detected after | reaction | recovered | boom (max move while not running) | pass |"
+  echo "|---|---|---|---|---|---|"
+  while IFS= read -r line; do
+    line="${line%$'\r'}"
+    c="$(field case "$line")"
+    p="$(field pass "$line")"; [ "$p" = 1 ] && p=yes || p="NO: $(field why "$line")"
+    disp="$(field held_disp "$line")"; [ -n "$disp" ] || disp="$(field fault_disp "$line")"
+    echo "| $c | $(field detected "$line") | $(field reaction "$line") | $(field recovered "$line") | held (${disp:-?} rad/m), driven $(field driven "$line") periods | $p |"
+  done < <(grep -a '^BOOMRT_FM case=' "$out" || true)
+} >"$table"
+grep -a '^BOOMRT_HIL' "$out" | grep -av '^BOOMRT_HIL_RESULT' | tr -d '\r' || true
+grep -a '^BOOMRT_FM case=' "$out" | tr -d '\r' || true
+echo
+cat "$table"
+result="$(grep -a '^BOOMRT_HIL_RESULT' "$out" | tail -n 1 | tr -d '\r' || true)"
+total_s=$(( $(date +%s) - start ))
+results_md="$build/fault-matrix/RESULTS.md"
+[ "$write_results" = 1 ] && results_md="$here/fault-matrix/RESULTS.md"
+{
+  echo "# boomrt fault matrix (HIL, vcan)"
+  echo
+  echo "Run $(date -u '+%Y-%m-%d %H:%M UTC') by \`tests/hil/run-fault-matrix.sh\` on $(uname -m) host"
+  echo "\`$(hostname)\` ($(nproc) CPUs, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)):"
+  echo "guest Debian arm64 kernel $KERNEL_VERSION under qemu-system-aarch64 TCG (cortex-a72, 2 vCPUs, 1 GiB),"
+  echo "\`boomrt sim --can vcan0\` (the plant) and \`boomrt-ecu --can vcan0 --no-rt\` as two processes at ${rate} Hz."
+  echo "VM ${vm_s} s, whole run ${total_s} s. Result: ${result:-none}."
+  echo
+  echo "Detection is the first ControllerStatus (10 Hz) the plant saw with the ECU not running, after the"
+  echo "fault started; the bounds are the fault state machine's ticks (control::FaultConfig defaults) plus the"
+  echo "100 ms status period plus a ${margin} ms margin for TCG jitter."
+  echo
+  cat "$table"
+} >"$results_md"
+log "matrix written to $results_md"
+if [ -z "$result" ]; then
+  log "no BOOMRT_HIL_RESULT line: the guest crashed, hung or never ran the matrix; last lines:"
+  tail -n 30 "$out" >&2
+  echo "stage: hil-fault-matrix FAIL (no result line) in ${total_s}s"
+  exit 1
+fi
+echo "$result"
+if [[ "$result" =~ fail=0\  ]] && ! [[ "$result" =~ pass=0\  ]]; then
+  echo "stage: hil-fault-matrix ok ($result) in ${total_s}s"
+  exit 0
+fi
+echo "stage: hil-fault-matrix FAIL ($result) in ${total_s}s"
+exit 1
