@@ -119,6 +119,10 @@ TEST(PlantStatics, LockedBoomSettlesToQuasiStaticEquilibrium) {
   EXPECT_NEAR(s.truck.roll_rad, a.equilibrium.roll_rad, 5e-3 * angle2);
   EXPECT_NEAR(s.truck.pitch_rad, a.equilibrium.pitch_rad, 5e-3 * angle2);
   EXPECT_GT(std::fabs(s.truck.roll_rad), 1e-3);  // the boom really rolls the truck
+  // At rest the centre of pressure of the loads is the one the wrench requires.
+  EXPECT_NEAR(s.cop_margin_m, s.stability.cop_margin_m, 1e-3);
+  EXPECT_FALSE(s.stability.tip_over);
+  EXPECT_EQ(s.mode, CommandMode::kHold);
 }
 
 // (e) At rest the ground carries the whole weight: truck + boom + payload, normal
@@ -187,10 +191,13 @@ TEST(PlantCoupling, VeryHeavyTruckGivesFixedBaseDynamics) {
 
 // (f) A joint falling onto its stop: the hit is counted, the joint never goes past
 // the stop, rests there, and the impact takes energy out.
-TEST(PlantStops, HardStopCountedWithoutPenetration) {
+class PlantStops : public ::testing::TestWithParam<sim::Integrator> {};
+
+TEST_P(PlantStops, HardStopCountedWithoutPenetration) {
   const Model<double, 5> boom = boom_model();
   Plant5 plant;
-  ASSERT_EQ(plant.configure(boom, truck_model(1.0, false), {}, fixed_step()), PlantStatus::kOk);
+  const sim::PlantConfig config = GetParam() == sim::Integrator::kFixedStep ? fixed_step() : dormand_prince();
+  ASSERT_EQ(plant.configure(boom, truck_model(1.0, false), {}, config), PlantStatus::kOk);
   const Q5 q0 = pose(0, 8, 0, 0.0, 0);
   plant.reset(q0);
   // Hold every joint but the lower boom against gravity; the lower boom falls to 0.
@@ -224,10 +231,14 @@ TEST(PlantStops, HardStopCountedWithoutPenetration) {
   EXPECT_GT(s.effort_applied[1], 1e4);
   EXPECT_LT(energy_after_hit, energy_before_hit - 100.0);
   EXPECT_LT(plant.total_energy_J(), e0);
-  std::printf("stop: %llu hit(s), impact took %.1f J\n",
+  std::printf("stop (%s): %llu hit(s), impact took %.1f J\n",
+              GetParam() == sim::Integrator::kFixedStep ? "RK4" : "DP45",
               static_cast<unsigned long long>(plant.counters().joint_limit_hits),
               energy_before_hit - energy_after_hit);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothIntegrators, PlantStops,
+                         ::testing::Values(sim::Integrator::kFixedStep, sim::Integrator::kDormandPrince45));
 
 // Valves closed: q frozen, rates zero, one lock event after effort mode, and the
 // locked boom still rides the truck (its wrench moves with the body).
@@ -254,6 +265,44 @@ TEST(PlantLocks, HoldFreezesJointsWhileTruckMoves) {
   EXPECT_GT(roll_max - roll_min, 1e-4);  // the truck rocked after the sudden stop
   for (int k = 0; k < 10; ++k) plant.advance(push, CommandMode::kDisabled);
   EXPECT_EQ(plant.counters().lock_events, 1u);  // kHold -> kDisabled: still locked
+}
+
+}  // namespace
+}  // namespace boomrt::test
+
+namespace boomrt::test {
+namespace {
+
+// The 4-joint boom (the paper's: the default boom without its extension) runs
+// through the other compiled instantiation and conserves energy too.
+TEST(PlantEnergy, FourJointBoomConservesEnergy) {
+  const ModelParams<double, 5> p5 = default_boom_params(kRatedKg);
+  ModelParams<double, 4> p4;
+  const int from[4] = {0, 1, 2, 4};
+  for (int j = 0; j < 4; ++j) p4.joints[static_cast<std::size_t>(j)] = p5.joints[static_cast<std::size_t>(from[j])];
+  for (auto& j : p4.joints) {
+    j.q_min = -1e3;
+    j.q_max = 1e3;
+  }
+  p4.tool = p5.tool;
+  p4.payload = p5.payload;
+  p4.mount = p5.mount;
+  Model<double, 4> boom;
+  ASSERT_TRUE(build_model(p4, boom).ok());
+  sim::BoomTruckPlant<4> plant;
+  ASSERT_EQ(plant.configure(boom, truck_model(1.0, false), {}, fixed_step()), sim::PlantStatus::kOk);
+  VecN<double, 4> q0;
+  q0 << 0.0, 0.261799, 0.0, 0.0;  // the paper's Simulation 1 start
+  plant.reset(q0);
+  const double e0 = plant.total_energy_J();
+  double worst = 0;
+  for (int k = 0; k < 1000; ++k) {
+    ASSERT_EQ(plant.advance(VecN<double, 4>::Zero(), can::CommandMode::kEffort), sim::PlantStatus::kOk);
+    worst = std::max(worst, std::fabs(plant.total_energy_J() - e0));
+  }
+  EXPECT_GT(std::fabs(plant.sample().q[1] - q0[1]), 0.3);  // the boom fell
+  EXPECT_LT(worst, 1e-3);
+  std::printf("4-joint energy: max |E - E0| over 1 s = %.3e J\n", worst);
 }
 
 }  // namespace

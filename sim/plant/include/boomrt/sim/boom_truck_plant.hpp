@@ -38,7 +38,7 @@ class BoomTruckPlant {
   using Flags = std::array<bool, static_cast<std::size_t>(N)>;
 
   // RK4's automatic step keeps h |lambda| at or below this for the fastest mode
-  // bound (fastest_mode_radps()): a tenth of RK4's real-axis stability limit, 2.78.
+  // bound (fastest_mode_radps()): about a tenth of RK4's real-axis stability limit, 2.78.
   static constexpr double kMaxStepTimesRate = 0.25;
   static constexpr int kMaxSubsteps = 100000;
   static constexpr long kMaxDpStepsPerPeriod = 200000;
