@@ -19,7 +19,7 @@
 // sprung weight). The matrix is symmetric positive definite (M_qx = -(G W_q)^T is the
 // Lagrangian reciprocity the tests check) and solved by LDLT. A locked joint (valves
 // closed, or resting on a stop that pushes the right way) gets qdd_j = 0: its row and
-// column are replaced by the identity's, and its reaction is read from the joint row.
+// column are cleared but for the diagonal (rhs 0), and its reaction is read from the joint row.
 #include <array>
 #include <cstddef>
 #include <cstdint>
