@@ -80,6 +80,39 @@ ModelParams<double, N> random_params(std::mt19937_64& rng, int prismatic = 2) {
   return p;
 }
 
+// A chain of N joints whose shapes are drawn from the cases RNE specialises on: a
+// twist of 0, +pi/2, -pi/2 or any other angle, zero or non-zero d and theta, a body
+// on its x axis with a diagonal inertia or a general one, and a prismatic joint (at
+// index `prismatic`) with or without a rotation, sliding along x or an oblique axis.
+template <int N>
+ModelParams<double, N> shaped_params(std::mt19937_64& rng, int prismatic) {
+  std::uniform_real_distribution<double> ang(-3.0, 3.0), len(-1.2, 1.2), mass(5.0, 300.0), u01(0.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, 3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double twists[3] = {0.0, M_PI / 2, -M_PI / 2};
+  ModelParams<double, N> p = random_params<N>(rng, prismatic);
+  for (int i = 0; i < N; ++i) {
+    JointParams<double>& j = p.joints[static_cast<std::size_t>(i)];
+    const int t = pick(rng);
+    j.dh.alpha_rad = t < 3 ? twists[t] : ang(rng);
+    if (u01(rng) < 0.5) j.dh.d_m = 0.0;
+    if (u01(rng) < 0.5) j.dh.theta_rad = 0.0;
+    if (u01(rng) < 0.5) j.axis = Eigen::Vector3d(1.0, 0.0, 0.0);
+    if (i == prismatic && u01(rng) < 0.5) j.dh.alpha_rad = j.dh.theta_rad = 0.0;  // no rotation at all
+    if (u01(rng) < 0.5) {
+      j.body.com_m = Eigen::Vector3d(len(rng), 0.0, 0.0);
+      const Eigen::Vector3d principal = j.body.inertia_com_kgm2.diagonal();  // not aliased
+      j.body.inertia_com_kgm2 = principal.asDiagonal();
+    }
+  }
+  // The payload sits on the last body's x axis half of the time.
+  if (u01(rng) < 0.5) {
+    p.tool = {0.0, len(rng), 0.0, 0.0};
+    p.payload.offset_m = Eigen::Vector3d(len(rng), 0.0, 0.0);
+  }
+  return p;
+}
+
 // A state inside the joint limits (q), with velocities and accelerations of a size a
 // boom reaches.
 template <int N>

@@ -1,6 +1,7 @@
 // boomrt's RNE and CRBA against Orocos KDL on thousands of random states.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "boom_fixtures.hpp"
@@ -70,26 +71,36 @@ TEST(KdlCrossCheck, GravityAlongASlopeMatchesKdl) {
   EXPECT_LE(worst_rnea_error(default_params(), g, 4), kTol);
 }
 
-TEST(KdlCrossCheck, MovingBaseMatchesKdlWithVirtualBaseJoints) {
-  const ModelParams<double, 5> p = default_params();
+// Worst relative errors of boomrt's joint forces and mount wrench against KDL on a
+// chain with six massless virtual base joints (x, y, z slides, then x, y, z turns) at
+// zero: their rates impose the base motion, and their joint forces are the wrench
+// that frame 0 exerts on the boom, at frame 0's origin in frame 0 axes (the opposite
+// of the mount wrench). A base at rest when `moving` is false.
+struct BaseErrors {
+  double tau = 0;
+  double mount = 0;
+};
+BaseErrors worst_errors_with_virtual_base(const ModelParams<double, 5>& p, const Vec3<double>& g, bool moving,
+                                          std::uint64_t seed) {
   const Model<double, 5> m = make(p);
   Data<double, 5> data;
   KDL::Chain chain = kdl_chain(p, true);
-  ASSERT_EQ(chain.getNrOfJoints(), 11u);
-  const Vec3<double> g(0.3, -0.2, -9.7);
+  EXPECT_EQ(chain.getNrOfJoints(), 11u);
   KDL::ChainIdSolver_RNE solver(chain, KDL::Vector(g.x(), g.y(), g.z()));
   KDL::Wrenches ext(chain.getNrOfSegments(), KDL::Wrench::Zero());
-  std::mt19937_64 rng(5);
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
-  double worst = 0;
+  BaseErrors worst;
   for (int s = 0; s < kStates; ++s) {
     VecN<double, 5> q, qd, qdd;
     random_state(rng, m, q, qd, qdd);
     BaseMotion<double> base;
     base.gravity_mps2 = g;
-    base.omega_radps = Vec3<double>(u(rng), u(rng), u(rng)) * 0.3;
-    base.omega_dot_radps2 = Vec3<double>(u(rng), u(rng), u(rng));
-    base.accel_mps2 = Vec3<double>(u(rng), u(rng), u(rng)) * 3.0;
+    if (moving) {
+      base.omega_radps = Vec3<double>(u(rng), u(rng), u(rng)) * 0.3;
+      base.omega_dot_radps2 = Vec3<double>(u(rng), u(rng), u(rng));
+      base.accel_mps2 = Vec3<double>(u(rng), u(rng), u(rng)) * 3.0;
+    }
     // Virtual joints at zero: slides carry the linear acceleration; the turns carry
     // omega, and their accelerations are corrected for the cross terms between them.
     KDL::JntArray kq(11), kqd(11), kqdd(11), ktau(11);
@@ -106,12 +117,58 @@ TEST(KdlCrossCheck, MovingBaseMatchesKdlWithVirtualBaseJoints) {
       kqd(6 + i) = qd[i];
       kqdd(6 + i) = qdd[i];
     }
-    ASSERT_GE(solver.CartToJnt(kq, kqd, kqdd, ext, ktau), 0);
+    EXPECT_GE(solver.CartToJnt(kq, kqd, kqdd, ext, ktau), 0);
     const VecN<double, 5> tau = rnea(m, data, q, qd, qdd, base);
-    Eigen::Matrix<double, 5, 1> ref = ktau.data.tail<5>();
-    worst = std::max(worst, rel_err_inf(tau, ref));
+    const Eigen::Matrix<double, 5, 1> ref = ktau.data.tail<5>();
+    worst.tau = std::max(worst.tau, rel_err_inf(tau, ref));
+    const Wrench<double> mw = mount_wrench(data);
+    Eigen::Matrix<double, 6, 1> got, want;
+    got << mw.force_N, mw.moment_Nm;
+    want = -ktau.data.head<6>();
+    worst.mount = std::max(worst.mount, rel_err_inf(got, want));
   }
-  EXPECT_LE(worst, kTol);
+  return worst;
+}
+
+TEST(KdlCrossCheck, MovingBaseMatchesKdlWithVirtualBaseJoints) {
+  const BaseErrors err = worst_errors_with_virtual_base(default_params(), Vec3<double>(0.3, -0.2, -9.7), true, 5);
+  EXPECT_LE(err.tau, kTol);
+  EXPECT_LE(err.mount, kTol);
+}
+
+// Chains that mix every joint shape the RNE specialises on (twists of 0, +-pi/2 and
+// others, prismatic joints with and without a rotation, sliding along x or an oblique
+// axis, origins on and off the parent's x axis, bodies on and off their x axis), on
+// a fixed and on a moving base, first joint revolute and prismatic: joint forces and
+// the mount wrench against KDL.
+TEST(KdlCrossCheck, ChainsMixingEveryJointShapeMatchKdl) {
+  std::mt19937_64 rng(31);
+  std::array<int, 5> rotation_kinds{};
+  int axial_offsets = 0, axial_bodies = 0, along_x = 0, joints = 0;
+  for (int chain = 0; chain < 12; ++chain) {
+    const ModelParams<double, 5> p = shaped_params<5>(rng, chain % 3 == 0 ? 0 : 1 + chain % 4);
+    const Model<double, 5> m = make(p);
+    for (std::size_t i = 0; i < 5; ++i) {
+      ++rotation_kinds[static_cast<std::size_t>(m.rotation_kind[i])];
+      axial_offsets += m.axial_offset[i];
+      axial_bodies += m.axial_body[i];
+      along_x += m.axis_along_x[i];
+      ++joints;
+    }
+    const Vec3<double> g(0.4, -0.3, -9.7);
+    for (bool moving : {false, true}) {
+      const BaseErrors err = worst_errors_with_virtual_base(p, g, moving, 40 + static_cast<unsigned>(chain));
+      EXPECT_LE(err.tau, kTol) << "chain " << chain << (moving ? " moving base" : " fixed base");
+      EXPECT_LE(err.mount, kTol) << "chain " << chain << (moving ? " moving base" : " fixed base");
+    }
+  }
+  // The chains did reach every specialisation, and the general cases.
+  for (int count : rotation_kinds) EXPECT_GT(count, 0);
+  EXPECT_GT(axial_offsets, 0);
+  EXPECT_LT(axial_offsets, joints);
+  EXPECT_GT(axial_bodies, 0);
+  EXPECT_LT(axial_bodies, joints);
+  EXPECT_GT(along_x, 0);
 }
 
 TEST(KdlCrossCheck, MassMatrixCoriolisAndGravityMatchKdlDynParam) {

@@ -101,5 +101,29 @@ TEST(MomentumBalance, CgWrenchMovesTheMountWrenchByTheFullOffset) {
   EXPECT_LT(cg.moment_Nm.y(), mw.moment_Nm.y());
 }
 
+TEST(MomentumBalance, CgWrenchOfAStaticBoomIsItsWeightAtItsCentreOfMass) {
+  // A random boom on a yawed mount with a full 3-D offset (random_params: yaw 0.7 rad,
+  // mount at (-1.1, 0.3, 0.4) m), on a truck whose gravity is tilted by a slope.
+  std::mt19937_64 rng(23);
+  const ModelParams<double, 5> p = random_params<5>(rng, 3);
+  const Model<double, 5> m = make(p);
+  Data<double, 5> data;
+  const Vec3<double> g_truck(0.6, -0.4, -9.77);
+  BaseMotion<double> base;
+  base.gravity_mps2 = m.R_mount.transpose() * g_truck;
+  const VecN<double, 5> zero = VecN<double, 5>::Zero();
+  for (int s = 0; s < 50; ++s) {
+    VecN<double, 5> q, qd, qdd;
+    random_state(rng, m, q, qd, qdd);
+    rnea(m, data, q, zero, zero, base);
+    const Wrench<double> cg = cg_wrench(m, mount_wrench(data));
+    forward_kinematics(m, data, q);
+    const Vec3<double> com_truck = p.mount.position_m + m.R_mount * boom_com(m, data);
+    const Vec3<double> weight = m.total_mass_kg * g_truck;
+    EXPECT_LE((cg.force_N - weight).norm(), 1e-9 * weight.norm()) << "state " << s;
+    EXPECT_LE((cg.moment_Nm - com_truck.cross(weight)).norm(), 1e-9 * weight.norm()) << "state " << s;
+  }
+}
+
 }  // namespace
 }  // namespace boomrt::test

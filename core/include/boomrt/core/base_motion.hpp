@@ -16,6 +16,12 @@ struct BaseMotion {
   Vec3<S> accel_mps2 = Vec3<S>::Zero();         // linear acceleration of frame 0's origin
   Vec3<S> gravity_mps2 = Vec3<S>(S(0), S(0), S(-9.80665));
 
+  // Whether frame 0 turns: RNE takes a shorter first step when it does not.
+  bool turns() const {
+    return !(omega_radps.x() == S(0) && omega_radps.y() == S(0) && omega_radps.z() == S(0) &&
+             omega_dot_radps2.x() == S(0) && omega_dot_radps2.y() == S(0) && omega_dot_radps2.z() == S(0));
+  }
+
   // Fixed base, gravity along -z0.
   static BaseMotion fixed(S gravity) {
     BaseMotion b;

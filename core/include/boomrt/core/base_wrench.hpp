@@ -4,6 +4,8 @@
 //     f_B = -0R1 f_1,   M_B = -(0R1 n_1) - p_01 x (0R1 f_1)
 //   CG wrench: moved to the truck's sprung-mass CG, truck axes, with the mount's
 //   full 3-D offset and yaw:  F = R_mount f_B,  M = R_mount M_B + r_mount x F.
+// Both run on every ECU tick after rnea(); they are written per component (a turn
+// about z for R_mount, as build_model makes it) so they stay a few dozen instructions.
 #include "boomrt/core/data.hpp"
 #include "boomrt/core/model.hpp"
 
@@ -12,18 +14,28 @@ namespace boomrt {
 // Needs rnea() first (it reads the wrench on link 1 from data).
 template <typename S, int N>
 Wrench<S> mount_wrench(const Data<S, N>& data) {
-  const Vec3<S>& f1 = data.base_force_N;
+  const Vec3<S>& f = data.base_force_N;
+  const Vec3<S>& n = data.base_moment_Nm;
+  const Vec3<S>& p = data.p[0];
   Wrench<S> w;
-  w.force_N = -f1;
-  w.moment_Nm = -data.base_moment_Nm - data.p[0].cross(f1);
+  w.force_N = Vec3<S>(-f.x(), -f.y(), -f.z());
+  w.moment_Nm = Vec3<S>(p.z() * f.y() - p.y() * f.z() - n.x(), p.x() * f.z() - p.z() * f.x() - n.y(),
+                        p.y() * f.x() - p.x() * f.y() - n.z());
   return w;
 }
 
 template <typename S, int N>
 Wrench<S> cg_wrench(const Model<S, N>& model, const Wrench<S>& mount) {
+  const S c = model.R_mount(0, 0);  // R_mount = RotZ(mount yaw)
+  const S s = model.R_mount(1, 0);
+  const Vec3<S>& f = mount.force_N;
+  const Vec3<S>& m = mount.moment_Nm;
+  const Vec3<S>& r = model.mount_position_m;
   Wrench<S> w;
-  w.force_N = model.R_mount * mount.force_N;
-  w.moment_Nm = model.R_mount * mount.moment_Nm + model.mount_position_m.cross(w.force_N);
+  w.force_N = Vec3<S>(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
+  const Vec3<S>& F = w.force_N;
+  w.moment_Nm = Vec3<S>(c * m.x() - s * m.y() + r.y() * F.z() - r.z() * F.y(),
+                        s * m.x() + c * m.y() + r.z() * F.x() - r.x() * F.z(), m.z() + r.x() * F.y() - r.y() * F.x());
   return w;
 }
 

@@ -40,6 +40,16 @@ struct ModelParams {
 // multiplications that a zero or right-angle twist makes trivial.
 enum class AlphaKind : unsigned char { kZero, kPlusHalfPi, kMinusHalfPi, kGeneral };
 
+// What R_i = RotX(alpha) RotZ(phi), frame i relative to frame i-1, reduces to:
+// classified once so that RNE rotates vectors with only the multiplications left.
+enum class RotationKind : unsigned char {
+  kIdentity,              // prismatic joint with alpha = theta = 0: frame i parallel to i-1
+  kTurn,                  // alpha = 0: a plane rotation about z
+  kTurnTwistPlusHalfPi,   // alpha = +pi/2: the plane rotation, then a permutation
+  kTurnTwistMinusHalfPi,  // alpha = -pi/2
+  kTurnTwist,             // any other alpha: two plane rotations
+};
+
 template <typename S, int N>
 struct Model {
   static_assert(N >= 1, "a boom has at least one joint");
@@ -53,6 +63,7 @@ struct Model {
   std::array<S, N> sin_alpha{};
   std::array<S, N> theta_rad{};
   std::array<AlphaKind, N> alpha_kind{};
+  std::array<RotationKind, N> rotation_kind{};
   std::array<S, N> cos_theta{};  // prismatic joints: their fixed rotation about z
   std::array<S, N> sin_theta{};
   std::array<Vec3<S>, N> p_fixed{};       // [a, -sin(alpha) d, cos(alpha) d]
@@ -65,6 +76,7 @@ struct Model {
   // for every q, and a body whose centre of mass is on x_i with a diagonal inertia.
   std::array<bool, N> axial_offset{};
   std::array<bool, N> axial_body{};
+  std::array<bool, N> axis_along_x{};  // prismatic joint sliding along x_i exactly
 
   // Bodies, the payload merged into the last one.
   std::array<S, N> mass_kg{};
@@ -73,6 +85,9 @@ struct Model {
   std::array<Vec3<S>, N> first_moment_kgm{};   // mass * com
   std::array<Mat3<S>, N> inertia_origin_kgm2{};  // about frame i's origin
   std::array<std::array<S, 6>, N> inertia_origin_sym{};  // same: xx, yy, zz, xy, xz, yz
+  // (zz - yy, xx - zz, yy - xx) of the same: w x (I w) = gyroscopic .* (wy wz, wz wx, wx wy)
+  // when I is diagonal (axial_body).
+  std::array<Vec3<S>, N> gyroscopic_kgm2{};
 
   // Tool frame relative to frame N.
   Mat3<S> R_tool = Mat3<S>::Identity();
@@ -81,7 +96,7 @@ struct Model {
   PayloadParams<S> payload{};
   Vec3<S> mount_position_m = Vec3<S>::Zero();
   S mount_yaw_rad = S(0);
-  Mat3<S> R_mount = Mat3<S>::Identity();  // truck axes <- frame 0 axes
+  Mat3<S> R_mount = Mat3<S>::Identity();  // truck axes <- frame 0 axes: RotZ(mount yaw)
 
   S gravity_mps2 = S(9.80665);
   S total_mass_kg = S(0);
@@ -278,6 +293,10 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
     }
     m.cos_theta[i] = std::cos(j.dh.theta_rad);
     m.sin_theta[i] = std::sin(j.dh.theta_rad);
+    if (std::abs(m.sin_theta[i]) < snap && m.cos_theta[i] > S(0)) {
+      m.cos_theta[i] = S(1);  // the same snap for the fixed turn of prismatic joints
+      m.sin_theta[i] = S(0);
+    }
     m.type[i] = j.type;
     m.cos_alpha[i] = ca;
     m.sin_alpha[i] = sa;
@@ -289,6 +308,19 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
     m.axis_parent[i] = m.R_fixed[i] * m.axis[i];
     m.q_min[i] = j.q_min;
     m.q_max[i] = j.q_max;
+    const bool prismatic = j.type == JointType::kPrismatic;
+    switch (m.alpha_kind[i]) {
+      case AlphaKind::kZero:
+        m.rotation_kind[i] = prismatic && m.sin_theta[i] == S(0) && m.cos_theta[i] == S(1)
+                                 ? RotationKind::kIdentity
+                                 : RotationKind::kTurn;
+        break;
+      case AlphaKind::kPlusHalfPi: m.rotation_kind[i] = RotationKind::kTurnTwistPlusHalfPi; break;
+      case AlphaKind::kMinusHalfPi: m.rotation_kind[i] = RotationKind::kTurnTwistMinusHalfPi; break;
+      default: m.rotation_kind[i] = RotationKind::kTurnTwist; break;
+    }
+    m.axis_along_x[i] = prismatic && m.axis[i].x() == S(1) && m.axis[i].y() == S(0) &&
+                        m.axis[i].z() == S(0);
   }
   const S tca = std::cos(params.tool.alpha_rad);
   const S tsa = std::sin(params.tool.alpha_rad);
@@ -311,6 +343,7 @@ ModelStatus build_model(const ModelParams<S, N>& params, Model<S, N>& model) {
     m.inertia_origin_kgm2[i] = detail::shift_inertia(body.inertia_com_kgm2, body.mass_kg, body.com_m);
     const Mat3<S>& Io = m.inertia_origin_kgm2[i];
     m.inertia_origin_sym[i] = {Io(0, 0), Io(1, 1), Io(2, 2), Io(0, 1), Io(0, 2), Io(1, 2)};
+    m.gyroscopic_kgm2[i] = Vec3<S>(Io(2, 2) - Io(1, 1), Io(0, 0) - Io(2, 2), Io(1, 1) - Io(0, 0));
     m.axial_body[i] = m.first_moment_kgm[i].y() == S(0) && m.first_moment_kgm[i].z() == S(0) &&
                       Io(0, 1) == S(0) && Io(0, 2) == S(0) && Io(1, 2) == S(0);
     m.axial_offset[i] = m.p_fixed[i].y() == S(0) && m.p_fixed[i].z() == S(0) &&

@@ -1,9 +1,13 @@
 #pragma once
 // sin and cos of one angle, computed together: once per revolute joint per
-// evaluation, on the real-time path. For double, a branch-free Cody-Waite reduction
-// to [-pi/4, pi/4] and fdlibm's minimax kernels (error about 1 ulp for |x| < 1e5,
-// far beyond any joint angle), about a third of the instructions of libm's sincos.
-// Other scalars use <cmath>.
+// evaluation, on the real-time path. For double, branch-free: the angle is reduced
+// to x = k pi/32 + r, |r| <= pi/64 (Cody-Waite, exact for |x| < 1e5, far beyond any
+// joint angle), sin and cos of k pi/32 come from a 64-entry table and those of r
+// from short Taylor polynomials (the first term left out is below 5e-18), so
+//   sin x = sin(k pi/32) + (sin(k pi/32) (cos r - 1) + cos(k pi/32) sin r)
+// is within an ulp or so of libm's at about a fifth of its instructions, the same
+// number for every angle. Other scalars use <cmath>.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -15,39 +19,58 @@ inline void sin_cos(S x, S& s, S& c) {
   c = std::cos(x);
 }
 
+namespace detail {
+
+struct SinCosPair {
+  double s, c;
+};
+
+// sin(j pi/32) for j = 0..16, correctly rounded; the other quadrants by symmetry.
+constexpr double kSinPiOver32[17] = {
+    0.0,                 0.0980171403295606,  0.19509032201612828, 0.2902846772544624,
+    0.3826834323650898,  0.47139673682599764, 0.5555702330196022,  0.6343932841636455,
+    0.7071067811865476,  0.773010453362737,   0.8314696123025452,  0.881921264348355,
+    0.9238795325112867,  0.9569403357322088,  0.9807852804032304,  0.9951847266721969,
+    1.0};
+
+constexpr std::array<SinCosPair, 64> sin_cos_table() {
+  std::array<SinCosPair, 64> t{};
+  for (int k = 0; k < 64; ++k) {
+    const int j = k % 16;
+    const double a = kSinPiOver32[j];       // sin(j pi/32)
+    const double b = kSinPiOver32[16 - j];  // cos(j pi/32)
+    switch (k / 16) {  // k pi/32 = quadrant pi/2 + j pi/32
+      case 0: t[static_cast<std::size_t>(k)] = {a, b}; break;
+      case 1: t[static_cast<std::size_t>(k)] = {b, -a}; break;
+      case 2: t[static_cast<std::size_t>(k)] = {-a, -b}; break;
+      default: t[static_cast<std::size_t>(k)] = {-b, a}; break;
+    }
+  }
+  return t;
+}
+
+// sin and cos of k pi/32 at index k mod 64.
+inline constexpr std::array<SinCosPair, 64> kSinCosPiOver32 = sin_cos_table();
+
+}  // namespace detail
+
 template <>
 inline void sin_cos<double>(double x, double& s, double& c) {
-  // Nearest multiple of pi/2 without a libm call: adding 1.5 * 2^52 rounds to an
+  // Nearest multiple of pi/32 without a libm call: adding 1.5 * 2^52 rounds to an
   // integer in the default rounding mode.
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double k32OverPi = 1.01859163578813017870e+01;
   constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
-  constexpr double kPio2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
-  constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
-  const double kf = (x * kTwoOverPi + kRound) - kRound;
-  const double r = (x - kf * kPio2Hi) - kf * kPio2Lo;
+  constexpr double kPiOver32Hi = 1.57079632673412561417e+00 / 16;  // first 33 bits of pi/32
+  constexpr double kPiOver32Lo = 6.07710050650619224932e-11 / 16;  // pi/32 - kPiOver32Hi
+  const double kf = (x * k32OverPi + kRound) - kRound;
+  const double r = (x - kf * kPiOver32Hi) - kf * kPiOver32Lo;
   const double z = r * r;
-  const double sr =
-      r + r * z *
-              (-1.66666666666666324348e-01 +
-               z * (8.33333333332248946124e-03 +
-                    z * (-1.98412698298579493134e-04 +
-                         z * (2.75573137070700676789e-06 +
-                              z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
-  const double cr =
-      1.0 - 0.5 * z +
-      z * z *
-          (4.16666666666666019037e-02 +
-           z * (-1.38888888888741095749e-03 +
-                z * (2.48015872894767294178e-05 +
-                     z * (-2.75573143513906633035e-07 +
-                          z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
-  // Quadrant: 0 -> (s, c), 1 -> (c, -s), 2 -> (-s, -c), 3 -> (-c, s).
-  const auto q = static_cast<std::uint32_t>(static_cast<std::int64_t>(kf)) & 3U;
-  const bool swap = (q & 1U) != 0;
-  const double s0 = swap ? cr : sr;
-  const double c0 = swap ? sr : cr;
-  s = (q & 2U) != 0 ? -s0 : s0;
-  c = ((q + 1U) & 2U) != 0 ? -c0 : c0;
+  const double sin_r = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040)));
+  const double cos_r_minus_1 = z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320))));
+  const detail::SinCosPair& k =
+      detail::kSinCosPiOver32[static_cast<std::uint32_t>(static_cast<std::int64_t>(kf)) & 63U];
+  s = k.s + (k.s * cos_r_minus_1 + k.c * sin_r);
+  c = k.c + (k.c * cos_r_minus_1 - k.s * sin_r);
 }
 
 }  // namespace boomrt
