@@ -2,12 +2,11 @@
 # arm-linux-gnueabihf cross build of the whole tree (preset armhf; benchmarks off)
 # and its ctest suite run under qemu-arm through CMAKE_CROSSCOMPILING_EMULATOR.
 # hil and slow labels are excluded (qemu-user cannot reach vcan).
+# (The loop benchmark's crash that used to be excluded here was an inconsistent
+# incremental build: synthetic_tick.cpp and its test compiled against two versions
+# of synthetic_tick.hpp edited mid-build; see issue 4's notes.)
 set -euo pipefail
 : "${BOOMRT_ROOT:=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
 : "${BOOMRT_JOBS:=$(nproc)}"
 cd "$BOOMRT_ROOT"
-# The loop benchmark's synthetic tick (LoopNoAllocation.TwentyThousandSyntheticTicks and
-# the two LoopbenchTool runs) crashes under qemu-arm only; it passes natively, under ASan
-# and under qemu-aarch64. Under investigation (issue 4's notes); excluded here until then.
-exec bash toolchains/cross-test.sh armhf armhf ARM qemu-arm \
-  -E 'LoopNoAllocation[.]TwentyThousandSyntheticTicks|LoopbenchTool[.](ShortRunPrintsJsonWithEveryKey|NoCyclictestGivesNull)'
+exec bash toolchains/cross-test.sh armhf armhf ARM qemu-arm

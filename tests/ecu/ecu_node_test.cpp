@@ -1,0 +1,317 @@
+// The ECU node closed around the RK4 boom plant with nothing but CAN frames between
+// them: the boom's sensor node encodes JointPositions, the operator console SetPoint,
+// the ECU node answers with JointCommands (decoded by the boom's actuator side) and
+// telemetry. The machine file's defaults configure it (executive_config_from), so
+// these tests also check that the shipped gains close a well-damped loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "alloc_counter.hpp"
+#include "boomrt/config/executive_config.hpp"
+#include "boomrt/config/machine_config.hpp"
+#include "boomrt/ecu/ecu_node.hpp"
+#include "boomrt/truck/build_truck.hpp"
+#include "closed_loop_plant.hpp"
+
+namespace boomrt::test {
+namespace {
+
+constexpr double kDt = 0.001;
+using Node = ecu::EcuNode<double, 5>;
+using Set = can::MessageSet<double, 5>;
+
+VecN<double, 5> pose(double a, double b, double c, double d, double e) {
+  VecN<double, 5> q;
+  q << a, b, c, d, e;
+  return q;
+}
+
+struct Rig {
+  config::MachineConfig<5> cfg;
+  Model<double, 5> boom;
+  truck::TruckModel<double> truck;
+  ecu::ExecutiveConfig<double, 5> ecfg;
+  can::CanAddressing addr{};
+  Node node;
+  Node::TxFrames tx;
+  can::RxDispatcher<double, 5> boom_side;  // the actuators and a telemetry listener
+  BoomPlant<5> plant;
+  std::uint64_t now_us = 1'000'000;
+  std::uint64_t ticks = 0;
+  bool sensors = true;
+  std::uint8_t position_counter = 0;
+  std::uint8_t set_point_counter = 0;
+  can::CommandMode actuator_mode = can::CommandMode::kDisabled;
+  VecN<double, 5> actuator_effort = VecN<double, 5>::Zero();
+  std::uint64_t commands_received = 0;
+  std::uint64_t kind_frames[16] = {};  // frames sent by the ECU, by MessageKind
+
+  Rig() {
+    config::ConfigError err;
+    EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
+        << err.to_string();
+    EXPECT_TRUE(config::build_model_from(cfg, boom, err)) << err.to_string();
+    truck::TruckField f;
+    EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
+    ecfg = config::executive_config_from(cfg, boom, kDt);
+    EXPECT_EQ(node.configure(boom, truck, ecfg, addr, now_us), ecu::ExecutiveConfigError::kOk);
+    boom_side.configure(addr, can::RxConfig{}, now_us);
+    plant.model = &boom;
+  }
+
+  std::array<can::Frame, Set::Positions::kSpec.frames> position_frames() {
+    can::JointPositions<double, 5> p;
+    const VecN<double, 5> m = plant.measured();
+    for (int i = 0; i < 5; ++i) p.position_rad_or_m[static_cast<std::size_t>(i)] = m[i];
+    std::array<can::Frame, Set::Positions::kSpec.frames> f{};
+    EXPECT_EQ(can::encode_all<Set::Positions>(p, position_counter, addr, f), can::EncodeStatus::kOk);
+    position_counter = can::next_alive_counter(position_counter);
+    return f;
+  }
+
+  void send_set_point(const VecN<double, 5>& target, double move_time_s, std::uint8_t sequence, bool reset = false) {
+    can::SetPoint<double, 5> sp;
+    for (int i = 0; i < 5; ++i) sp.position_rad_or_m[static_cast<std::size_t>(i)] = target[i];
+    sp.move_time_s = move_time_s;
+    sp.sequence = sequence;
+    sp.reset_request = reset;
+    std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
+    ASSERT_EQ(can::encode_all<Set::SetPoint>(sp, set_point_counter, addr, f), can::EncodeStatus::kOk);
+    set_point_counter = can::next_alive_counter(set_point_counter);
+    for (const can::Frame& x : f) node.receive(x, now_us);
+  }
+
+  // One tick: sensor frames -> ECU node -> frames -> actuators -> plant.
+  void tick() {
+    if (sensors) {
+      for (const can::Frame& f : position_frames()) node.receive(f, now_us);
+    }
+    node.step(now_us, 0, tx);
+    for (std::size_t i = 0; i < tx.count; ++i) {
+      const can::DispatchResult r = boom_side.dispatch(tx.frames[i], now_us);
+      ++kind_frames[static_cast<int>(r.kind)];
+      EXPECT_EQ(r.e2e, can::E2EStatus::kOk) << can::to_string(r.kind);
+    }
+    if (boom_side.joint_commands().poll(now_us) == can::E2EStatus::kOk) {
+      ++commands_received;
+      const auto& c = boom_side.joint_commands().value();
+      actuator_mode = c.mode;
+      for (int i = 0; i < 5; ++i) actuator_effort[i] = c.effort_Nm_or_N[static_cast<std::size_t>(i)];
+    }
+    plant.step(actuator_effort, actuator_mode, kDt);
+    now_us += 1000;
+    ++ticks;
+  }
+
+  control::SystemState state() const { return node.output().fault.state; }
+
+  // Ticks until the state changes from `s` (at most `limit`); the count.
+  std::uint64_t ticks_while(control::SystemState s, std::uint64_t limit) {
+    std::uint64_t k = 0;
+    while (state() == s && k < limit) {
+      tick();
+      ++k;
+    }
+    return k;
+  }
+
+  void run_until_running() {
+    ticks_while(control::SystemState::kInit, 1000);
+    ASSERT_EQ(state(), control::SystemState::kRun);
+  }
+};
+
+TEST(EcuNode, ReachesASetPointSentAsAFrameWithTheShippedGains) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);  // the paper's Simulation 1
+  rig.run_until_running();
+  const VecN<double, 5> target = pose(1.0472, 0.261799, 0.3, 0.5, 0.4);
+  double worst_overshoot_m = 0;
+  VecN<double, 5> lo = VecN<double, 5>::Constant(1e9), hi = VecN<double, 5>::Constant(-1e9);
+  for (int k = 0; k < 10000; ++k) {
+    if (k % 100 == 0) rig.send_set_point(target, 3.0, 7);  // repeated at 10 Hz, one sequence
+    rig.tick();
+    worst_overshoot_m = std::max(worst_overshoot_m, rig.plant.q[3] - target[3]);
+    if (k >= 9000) {  // the last second
+      lo = lo.cwiseMin(rig.plant.q);
+      hi = hi.cwiseMax(rig.plant.q);
+    }
+  }
+  EXPECT_EQ(rig.state(), control::SystemState::kRun);
+  EXPECT_EQ(rig.node.counters().set_points, 1U) << "repeats of one sequence are one set point";
+  EXPECT_EQ(rig.node.output().counters.set_points_accepted, 1U);
+  EXPECT_LT((rig.plant.q - target).cwiseAbs().maxCoeff(), 0.002) << rig.plant.q.transpose();
+  // Well damped: the light extension does not ring past its target (5 mm).
+  EXPECT_LT(worst_overshoot_m, 0.005);
+  // Settled, no limit cycle: over the last second every joint stays within 1e-4 rad
+  // (or m), ten encoder steps, peak to peak.
+  EXPECT_LT((hi - lo).maxCoeff(), 1e-4) << (hi - lo).transpose();
+  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kEffort);
+  // The envelope's view of the operator's command reaches the bus.
+  const std::uint64_t sent = rig.kind_frames[static_cast<int>(can::MessageKind::kEnvelopeStatus)];
+  for (int k = 0; k < 10 && rig.kind_frames[static_cast<int>(can::MessageKind::kEnvelopeStatus)] == sent; ++k) rig.tick();
+  const can::EnvelopeStatus<double>& es = rig.boom_side.envelope_status().value();
+  EXPECT_EQ(es.set_point_sequence, 7);
+  EXPECT_FALSE(es.set_point_refused);
+  EXPECT_NEAR(es.margin_m, rig.node.output().margin, 0.5e-4 + 1e-9);
+  EXPECT_NEAR(es.velocity_scale, rig.node.output().envelope.velocity_scale, 0.0025 + 1e-9);
+}
+
+TEST(EcuNode, TelemetryRatesFollowAbsoluteTime) {
+  Rig rig;
+  for (int k = 0; k < 2000; ++k) rig.tick();  // 2 s
+  EXPECT_EQ(rig.commands_received, 2000U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kJointCommands)], 3U * 2000U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)], 200U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kCgWrench)], 2U * 200U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kStability)], 200U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kEnvelopeStatus)], 200U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kEcuHeartbeat)], 20U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kControllerStatus)], 20U);
+  // A 35 ms gap in the loop: the telemetry resumes on the next tick, no burst.
+  rig.now_us += 35000;
+  const std::uint64_t wheels = rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)];
+  rig.tick();
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)], wheels + 1);
+  for (int k = 0; k < 9; ++k) rig.tick();
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)], wheels + 1);
+  rig.tick();
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)], wheels + 2);
+}
+
+TEST(EcuNode, StartUpWithoutSensorsNeverActuatesAndFaultsAfterTheConfiguredTimeout) {
+  Rig rig;
+  rig.sensors = false;
+  const std::uint32_t timeout = rig.ecfg.fault.startup_timeout_ticks;
+  ASSERT_EQ(timeout, rig.cfg.control.fault.startup_timeout_ticks);
+  for (std::uint32_t k = 1; k < timeout; ++k) {
+    rig.tick();
+    ASSERT_EQ(rig.state(), control::SystemState::kInit) << "tick " << k;
+    ASSERT_EQ(rig.actuator_mode, can::CommandMode::kDisabled);
+    ASSERT_EQ(rig.actuator_effort.cwiseAbs().maxCoeff(), 0.0);
+  }
+  rig.tick();  // tick `timeout`
+  EXPECT_EQ(rig.state(), control::SystemState::kFault);
+  EXPECT_EQ(rig.node.output().fault.cause, control::FaultCause::kStartupTimeout);
+  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kHold);  // the safe command
+  for (int k = 0; k < 100; ++k) rig.tick();                // the next 10 Hz status
+  EXPECT_EQ(rig.boom_side.controller_status().value().mode, can::ControllerMode::kFault);
+  EXPECT_EQ(rig.boom_side.controller_status().value().fault_code & 0xFFU,
+            static_cast<unsigned>(control::FaultCause::kStartupTimeout));
+  EXPECT_EQ(rig.boom_side.ecu_heartbeat().value().state, can::NodeState::kFault);
+}
+
+TEST(EcuNode, SensorSilenceHoldsThenFaultsInTheConfiguredTicks) {
+  Rig rig;
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.run_until_running();
+  for (int k = 0; k < 100; ++k) rig.tick();
+  const control::FaultConfig& fc = rig.ecfg.fault;
+  rig.sensors = false;  // the last sample arrived on the previous tick
+  const std::uint64_t to_hold = rig.ticks_while(control::SystemState::kRun, 10000);
+  EXPECT_EQ(rig.state(), control::SystemState::kHold);
+  EXPECT_EQ(to_hold, fc.stale_after_ticks);
+  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kEffort);  // holding with gravity compensation
+  const VecN<double, 5> held = rig.plant.q;
+  const std::uint64_t to_fault = rig.ticks_while(control::SystemState::kHold, 100000);
+  EXPECT_EQ(rig.state(), control::SystemState::kFault);
+  EXPECT_EQ(to_fault, fc.hold_max_ticks);
+  EXPECT_EQ(rig.node.output().fault.cause, control::FaultCause::kInputStale);
+  EXPECT_LT((rig.plant.q - held).cwiseAbs().maxCoeff(), 0.01) << "held, not driven, on estimated state";
+  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kHold);
+  EXPECT_GT(rig.node.counters().position_timeouts, 0U);
+}
+
+TEST(EcuNode, CorruptAndFrozenFramesAreRejectedCountedAndNeverUsed) {
+  Rig rig;
+  rig.run_until_running();
+  rig.sensors = false;
+  const std::uint32_t rejected_before = rig.node.counters().frames_rejected;
+  const std::uint32_t bad_crc_before = rig.node.dispatcher().codec_counters().decode_bad_crc;
+  // Ten ticks of frames with a flipped payload bit: CRC mismatch.
+  for (int k = 0; k < 10; ++k) {
+    for (can::Frame f : rig.position_frames()) {
+      f.data[3] ^= 0x10U;
+      rig.node.receive(f, rig.now_us);
+    }
+    rig.tick();
+  }
+  EXPECT_EQ(rig.node.counters().frames_rejected - rejected_before, 30U);
+  EXPECT_EQ(rig.node.dispatcher().codec_counters().decode_bad_crc - bad_crc_before, 30U);
+  EXPECT_EQ(rig.state(), control::SystemState::kHold) << "ten ticks without a usable sample";
+  // Now a frozen sender: one valid sample, then the same frames again and again.
+  const auto frozen = rig.position_frames();
+  for (const can::Frame& f : frozen) rig.node.receive(f, rig.now_us);
+  rig.tick();
+  const std::uint32_t repeated_before = rig.node.dispatcher().joint_positions().receiver(0).counters().repeated;
+  const std::uint32_t rejected_mid = rig.node.counters().frames_rejected;
+  for (int k = 0; k < 600; ++k) {
+    for (const can::Frame& f : frozen) rig.node.receive(f, rig.now_us);
+    rig.tick();
+  }
+  EXPECT_EQ(rig.node.counters().frames_rejected - rejected_mid, 3U * 600U);
+  EXPECT_EQ(rig.node.dispatcher().joint_positions().receiver(0).counters().repeated - repeated_before, 600U);
+  EXPECT_EQ(rig.state(), control::SystemState::kFault) << "a frozen counter is stale input";
+  EXPECT_EQ(rig.node.output().fault.cause, control::FaultCause::kInputStale);
+}
+
+TEST(EcuNode, ResetRequestInASetPointClearsAFaultOnlyWithFreshData) {
+  Rig rig;
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.run_until_running();
+  rig.sensors = false;
+  rig.ticks_while(control::SystemState::kRun, 10000);
+  rig.ticks_while(control::SystemState::kHold, 100000);
+  ASSERT_EQ(rig.state(), control::SystemState::kFault);
+  // No fresh joint data: the request is refused, the fault stays latched.
+  rig.send_set_point(rig.plant.q, 1.0, 1, true);
+  rig.tick();
+  EXPECT_EQ(rig.state(), control::SystemState::kFault);
+  EXPECT_EQ(rig.node.counters().reset_requests, 1U);
+  EXPECT_EQ(rig.node.executive().fault_monitor().counters().resets_refused, 1U);
+  // Fresh data alone does not clear it either.
+  rig.sensors = true;
+  for (int k = 0; k < 50; ++k) rig.tick();
+  EXPECT_EQ(rig.state(), control::SystemState::kFault);
+  // A reset with fresh data does: through INIT back to RUN, the cause gone.
+  rig.send_set_point(rig.plant.q, 1.0, 1, true);
+  rig.tick();
+  EXPECT_EQ(rig.state(), control::SystemState::kInit);
+  EXPECT_EQ(rig.node.executive().fault_monitor().counters().resets_accepted, 1U);
+  rig.run_until_running();
+  EXPECT_EQ(rig.node.output().fault.cause, control::FaultCause::kNone);
+  for (int k = 0; k < 100; ++k) rig.tick();
+  EXPECT_EQ(rig.boom_side.controller_status().value().fault_code & 0xFFU, 0U);
+  EXPECT_EQ(rig.boom_side.controller_status().value().mode, can::ControllerMode::kActive);
+}
+
+TEST(EcuNode, ASetPointInInitIsRefusedAndSaidSoOnTheBus) {
+  Rig rig;
+  rig.send_set_point(pose(0.2, 0.3, 0.1, 0.0, 0.0), 2.0, 42);
+  for (int k = 0; k < 20; ++k) rig.tick();
+  EXPECT_EQ(rig.node.output().counters.set_points_refused, 1U);
+  EXPECT_TRUE(rig.boom_side.envelope_status().value().set_point_refused);
+  EXPECT_EQ(rig.boom_side.envelope_status().value().set_point_sequence, 42);
+}
+
+TEST(EcuNode, TwentyThousandClosedLoopTicksAllocateNothing) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  std::size_t allocations = 0;
+  {
+    AllocationScope scope;
+    for (int k = 0; k < 20000; ++k) {
+      if (k % 100 == 0) rig.send_set_point(pose(0.5, 0.4, 0.2, 0.3, 0.2), 3.0, static_cast<std::uint8_t>(k / 5000));
+      rig.tick();
+    }
+    allocations = scope.allocations();
+  }
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(rig.state(), control::SystemState::kRun);
+  EXPECT_EQ(rig.node.counters().encode_errors, 0U);
+}
+
+}  // namespace
+}  // namespace boomrt::test
