@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "boomrt/config/executive_config.hpp"
 #include "boomrt/config/machine_config.hpp"
 #include "run_cli.hpp"
 
@@ -189,6 +190,86 @@ TEST(ConfigErrors, NegativePayloadAndRevoluteAxis) {
                                    "theta = 0.0\naxis = [1.0, 0.0, 0.0]\nlimits = [0.0, 1.5707963267948966]");
   expect_config_error("revolute_axis", text2, line_of(text2, "axis = [1.0, 0.0, 0.0]"), "boom.joints[1].axis",
                       "only prismatic joints take an axis");
+}
+
+TEST(ConfigErrors, ControlLawMustBeOneOfTheThree) {
+  const std::string text = edited("law = \"pd-gravity\"", "law = \"pid\"");
+  expect_config_error("law", text, line_of(text, "law = \"pid\""), "control.law",
+                      "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"pid\"");
+  const std::string text2 = edited("law = \"pd-gravity\"", "law = 2");
+  expect_config_error("law_type", text2, line_of(text2, "law = 2"), "control.law", "expected a string, got an integer");
+}
+
+TEST(ConfigErrors, EffortLimitsAndEstimatorPerJoint) {
+  const std::string text = edited("effort_max = [2.0e5, 2.0e5,", "effort_max = [2.0e5, -1.0,");
+  expect_config_error("effort_max", text, line_of(text, "effort_max = [2.0e5, -1.0,"), "control.effort_max[1]",
+                      "must be positive (got -1)");
+  const std::string text2 = edited("bandwidth = [50.0, 50.0, 50.0,", "bandwidth = [50.0, 50.0, 0.0,");
+  expect_config_error("bandwidth", text2, line_of(text2, "bandwidth = [50.0, 50.0, 0.0,"),
+                      "control.estimator.bandwidth[2]", "must be positive (got 0)");
+  const std::string text3 = edited("max_rejects = 50", "max_rejects = 0");
+  expect_config_error("max_rejects", text3, line_of(text3, "max_rejects = 0"), "control.estimator.max_rejects",
+                      "must be an integer in [1, 100000000] (got 0)");
+  const std::string text4 = edited("qd_max = [0.5, 0.5, 0.5, 0.2, 0.5]", "qd_max = [0.5, 0.5, 0.5, 0.2]");
+  expect_config_error("qd_max", text4, line_of(text4, "qd_max = [0.5, 0.5, 0.5, 0.2]"), "control.reference.qd_max",
+                      "expected 5 numbers, got 4");
+  const std::string text5 = edited("max_step = [0.05,", "max_stepp = [0.05,");
+  expect_config_error("estimator_unknown", text5, line_of(text5, "max_stepp"), "control.estimator.max_stepp",
+                      "unknown key (allowed here: bandwidth, max_step, max_rejects)");
+}
+
+TEST(ConfigErrors, EnvelopeWarningMustExceedTheLimit) {
+  const std::string text = edited("warning_margin = 0.30", "warning_margin = 0.05");
+  expect_config_error("envelope", text, line_of(text, "warning_margin = 0.05"), "control.envelope.warning_margin",
+                      "warning_margin (0.05) must exceed limit_margin (0.1)");
+  const std::string text2 = edited("lookahead = 0.5", "lookahead = -0.5");
+  expect_config_error("lookahead", text2, line_of(text2, "lookahead = -0.5"), "control.envelope.lookahead",
+                      "must not be negative");
+}
+
+TEST(ConfigErrors, FaultTimesAreWholeTicksAndConsistent) {
+  const std::string text = edited("hold_max_ticks = 500", "hold_max_ticks = 0.5");
+  expect_config_error("hold_max", text, line_of(text, "hold_max_ticks = 0.5"), "control.fault.hold_max_ticks",
+                      "expected an integer (ticks), got a number");
+  const std::string text2 = edited("init_valid_ticks = 20", "init_valid_ticks = 3000");
+  expect_config_error("init_valid", text2, line_of(text2, "init_valid_ticks = 3000"), "control.fault.init_valid_ticks",
+                      "fault init_valid_ticks must be below startup_timeout_ticks");
+  const std::string text3 = edited("overrun_limit = 5", "overrun_limit = 2000");
+  expect_config_error("overrun_limit", text3, line_of(text3, "overrun_limit = 2000"), "control.fault.overrun_limit",
+                      "fault overrun_limit exceeds overrun_window_ticks");
+  const std::string text4 = edited("overrun_window_ticks = 1000", "overrun_window_ticks = 5000");
+  expect_config_error("overrun_window", text4, line_of(text4, "overrun_window_ticks = 5000"),
+                      "control.fault.overrun_window_ticks", "must be an integer in [1, 4096] (got 5000)");
+  const std::string text5 = edited("hold_max_ticks = 500", "hold_max_ticks = 500\nstale_ticks = 3");
+  expect_config_error("fault_unknown", text5, line_of(text5, "stale_ticks = 3"), "control.fault.stale_ticks",
+                      "unknown key");
+}
+
+TEST(ConfigErrors, ControlSubTablesAreOptionalWithDocumentedDefaults) {
+  std::string text = read_file(kDefault);
+  const std::size_t at = text.find("\n[control.estimator]");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at);  // [control.estimator] to the end of the file: every control sub-table
+  const std::size_t law = text.find("law = ");
+  text.erase(law, text.find('\n', law) - law);
+  const std::string path = write_temp("control_defaults.toml", text);
+  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  config::MachineConfig<5> cfg;
+  config::ConfigError err;
+  ASSERT_TRUE(config::load_machine<5>(path, cfg, err)) << err.to_string();
+  Model<double, 5> model;
+  ASSERT_TRUE(config::build_model_from(cfg, model, err));
+  const ecu::ExecutiveConfig<double, 5> e = config::executive_config_from(cfg, model, 0.002);
+  EXPECT_EQ(e.dt_s, 0.002);
+  EXPECT_EQ(e.controller, ecu::ControllerKind::kPdGravity);
+  EXPECT_EQ(e.estimator.bandwidth_hz[0], 20.0);
+  EXPECT_EQ(e.reference.qd_max[3], 0.2);  // prismatic extension
+  EXPECT_EQ(e.reference.qd_max[1], 0.5);
+  EXPECT_EQ(e.envelope.warning_margin, 0.30);
+  EXPECT_EQ(e.fault.startup_timeout_ticks, 2000U);
+  EXPECT_EQ(e.reference.q_max[3], model.q_max[3]);  // joint limits from the model
+  EXPECT_EQ(e.pd.kd[4], 9000.0);
 }
 
 }  // namespace

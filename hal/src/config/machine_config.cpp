@@ -35,6 +35,13 @@ std::string fmt(double v) {
   return s.str();
 }
 
+// For messages about values a user typed: 6 significant digits (0.05, not 0.05000000000000001).
+std::string fmt_short(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 // Reads typed values out of toml++ nodes, recording the first error with its place.
 class Reader {
  public:
@@ -417,7 +424,8 @@ bool read_control_envelope(Reader& r, const toml::table& control, int control_li
   if (!(c.warning_margin > c.limit_margin)) {
     const char* key = t->get("warning_margin") ? "warning_margin" : "limit_margin";
     return r.fail(line_of(*t->get(key)), Reader::join(path, key),
-                  "warning_margin (" + fmt(c.warning_margin) + ") must exceed limit_margin (" + fmt(c.limit_margin) +
+                  "warning_margin (" + fmt_short(c.warning_margin) + ") must exceed limit_margin (" +
+                      fmt_short(c.limit_margin) +
                       ")");
   }
   return true;
