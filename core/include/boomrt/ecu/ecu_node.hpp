@@ -65,6 +65,18 @@ constexpr can::ControllerMode controller_mode(control::SystemState s) {
   return can::ControllerMode::kFault;
 }
 
+// The wire enums carry the control enums' values (docs/can.md lists them).
+static_assert(static_cast<int>(can::EnvelopeState::kSlowed) == static_cast<int>(control::EnvelopeReason::kSlowed) &&
+                  static_cast<int>(can::EnvelopeState::kRefused) == static_cast<int>(control::EnvelopeReason::kRefused) &&
+                  static_cast<int>(can::EnvelopeState::kMarginInvalid) ==
+                      static_cast<int>(control::EnvelopeReason::kMarginInvalid),
+              "EnvelopeState mirrors control::EnvelopeReason");
+static_assert(static_cast<int>(control::FaultCause::kStartupTimeout) == 1 &&
+                  static_cast<int>(control::FaultCause::kExternal) == 7,
+              "FaultCode values are documented in docs/can.md and the DBC");
+static_assert(static_cast<int>(can::TipEdge::kNone) == static_cast<int>(truck::Edge::kNone),
+              "TipEdge mirrors truck::Edge");
+
 // ControllerStatus.FaultCode: low byte the fault cause (control::FaultCause, 0 none),
 // high byte the envelope's reason (control::EnvelopeReason, 0 clear).
 constexpr std::uint16_t fault_code(control::FaultCause cause, control::EnvelopeReason reason) {
