@@ -21,7 +21,9 @@ void BM_boomrt_rnea(benchmark::State& state) {
   for (auto _ : state) {
     const BoomState& s = b.states[k++ % kStates];
     benchmark::DoNotOptimize(rnea(b.model, data, s.q, s.qd, s.qdd));
-    Wrench<double> cg = cg_wrench(b.model, mount_wrench(data));
+    Wrench<double> mount = mount_wrench(data);
+    Wrench<double> cg = cg_wrench(b.model, mount);
+    benchmark::DoNotOptimize(mount);
     benchmark::DoNotOptimize(cg);
   }
 }

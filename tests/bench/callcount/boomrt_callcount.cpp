@@ -25,13 +25,18 @@ volatile double g_sink = 0;
 using namespace boomrt;
 using namespace boomrt::bench;
 
+// Both wrenches are stored whole, as the ECU does: with one component read, the
+// compiler would drop the arithmetic of the others from the inlined wrench code.
+Wrench<double> g_mount_wrench, g_cg_wrench;
+
 void run_rnea(long k_calls) {
   const BoomBench& b = boom_bench();
   Data<double, 5> data;
   for (long k = 0; k < k_calls; ++k) {
     const BoomState& s = b.states[static_cast<std::size_t>(k) % kStates];
     g_sink = g_sink + rnea(b.model, data, s.q, s.qd, s.qdd)[1];
-    g_sink = g_sink + cg_wrench(b.model, mount_wrench(data)).moment_Nm.y();
+    g_mount_wrench = mount_wrench(data);
+    g_cg_wrench = cg_wrench(b.model, g_mount_wrench);
   }
 }
 

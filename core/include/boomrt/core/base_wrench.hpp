@@ -17,11 +17,9 @@ Wrench<S> mount_wrench(const Data<S, N>& data) {
   const Vec3<S>& f = data.base_force_N;
   const Vec3<S>& n = data.base_moment_Nm;
   const Vec3<S>& p = data.p[0];
-  Wrench<S> w;
-  w.force_N = Vec3<S>(-f.x(), -f.y(), -f.z());
-  w.moment_Nm = Vec3<S>(p.z() * f.y() - p.y() * f.z() - n.x(), p.x() * f.z() - p.z() * f.x() - n.y(),
-                        p.y() * f.x() - p.x() * f.y() - n.z());
-  return w;
+  return {Vec3<S>(-f.x(), -f.y(), -f.z()),
+          Vec3<S>(p.z() * f.y() - p.y() * f.z() - n.x(), p.x() * f.z() - p.z() * f.x() - n.y(),
+                  p.y() * f.x() - p.x() * f.y() - n.z())};
 }
 
 template <typename S, int N>
@@ -31,12 +29,10 @@ Wrench<S> cg_wrench(const Model<S, N>& model, const Wrench<S>& mount) {
   const Vec3<S>& f = mount.force_N;
   const Vec3<S>& m = mount.moment_Nm;
   const Vec3<S>& r = model.mount_position_m;
-  Wrench<S> w;
-  w.force_N = Vec3<S>(c * f.x() - s * f.y(), s * f.x() + c * f.y(), f.z());
-  const Vec3<S>& F = w.force_N;
-  w.moment_Nm = Vec3<S>(c * m.x() - s * m.y() + r.y() * F.z() - r.z() * F.y(),
-                        s * m.x() + c * m.y() + r.z() * F.x() - r.x() * F.z(), m.z() + r.x() * F.y() - r.y() * F.x());
-  return w;
+  const S Fx = c * f.x() - s * f.y(), Fy = s * f.x() + c * f.y(), Fz = f.z();
+  return {Vec3<S>(Fx, Fy, Fz),
+          Vec3<S>(c * m.x() - s * m.y() + r.y() * Fz - r.z() * Fy, s * m.x() + c * m.y() + r.z() * Fx - r.x() * Fz,
+                  m.z() + r.x() * Fy - r.y() * Fx)};
 }
 
 }  // namespace boomrt

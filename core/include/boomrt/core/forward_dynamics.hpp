@@ -15,7 +15,7 @@ DynamicsStatus forward_dynamics(const Model<S, N>& model, Data<S, N>& data, cons
                                 const VecN<S, N>& qd, const VecN<S, N>& tau,
                                 const BaseMotion<S>& base) {
   update_joint_transforms(model, data, q);
-  detail::rnea_passes(model, data, qd, VecN<S, N>(VecN<S, N>::Zero()), base);
+  detail::rnea_passes(model, data, qd, VecN<S, N>(VecN<S, N>::Zero()), base, base.turns());
   data.bias = data.tau;
   detail::crba_passes(model, data);
   data.ldlt.compute(data.M);

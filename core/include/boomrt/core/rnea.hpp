@@ -310,16 +310,18 @@ BOOMRT_RNEA_INLINE V3<S> base_to_parent(const Model<S, N>& model, const Data<S, 
 }
 
 // RNE over joint angles already in data (update_joint_angles at the same q).
+// base_turns = base.turns(), evaluated by the caller: for the fixed-base overloads
+// the compiler knows it without a comparison.
 template <typename S, int N>
 void rnea_passes(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& qd,
-                 const VecN<S, N>& qdd, const BaseMotion<S>& base) {
+                 const VecN<S, N>& qdd, const BaseMotion<S>& base, bool base_turns) {
   constexpr std::size_t n_joints = static_cast<std::size_t>(N);
   // Gravity enters as an upward acceleration of the base (Craig 6.7).
   V3<S> w = v3(base.omega_radps);
   V3<S> wd = v3(base.omega_dot_radps2);
   V3<S> vd = v3(Vec3<S>(base.accel_mps2 - base.gravity_mps2));
   std::size_t first = 0;
-  if (!base.turns() && model.type[0] == JointType::kRevolute) {
+  if (!base_turns && model.type[0] == JointType::kRevolute) {
     first_link_step(model, data, qd[0], qdd[0], w, wd, vd);
     first = 1;
   }
@@ -348,7 +350,7 @@ template <typename S, int N>
 const VecN<S, N>& rnea(const Model<S, N>& model, Data<S, N>& data, const VecN<S, N>& q,
                        const VecN<S, N>& qd, const VecN<S, N>& qdd, const BaseMotion<S>& base) {
   update_joint_angles(model, data, q);
-  detail::rnea_passes(model, data, qd, qdd, base);
+  detail::rnea_passes(model, data, qd, qdd, base, base.turns());
   return data.tau;
 }
 
