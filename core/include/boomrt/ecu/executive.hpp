@@ -11,7 +11,7 @@
 //   -> joint commands and telemetry.
 //
 // The I/O around it (CAN frames in and out, the periodic timer) lives outside
-// core/: see ecu/can_io.hpp and platform/.
+// the executive: see ecu/ecu_node.hpp (frames in and out, pure) and platform/.
 #include <array>
 #include <cstddef>
 #include <cstdint>
