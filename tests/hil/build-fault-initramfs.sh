@@ -6,9 +6,17 @@
 # they need (libstdc++, libgcc_s, libm from the toolchain and libc6; toml++ from
 # Debian's libtomlplusplus3:arm64, which ships no static library), the machine file,
 # the case scenarios, the static fm-act harness tool and the guest script as /init.
+# The machine file is config/f450_boom.toml with the [control] kp and kd scaled by
+# GAIN_SCALE (default 1): the paper's gains are tuned for 1 kHz, and the PD loop of
+# the light joints (bucket, upper boom) goes unstable at a few hundred Hz, the rate
+# an emulated guest can keep; run-fault-matrix.sh passes rate / 1000.
+# OVERRUN_WINDOW (default: the file's) replaces [control.fault] overrun_window_ticks:
+# the window is meant as a time (1000 ticks = 1 s at 1 kHz), and at 100 Hz 1000 ticks
+# would gather an emulator's scheduling hiccups over 10 s into a "burst".
 # usage: tests/hil/build-fault-initramfs.sh GUEST_DIR BOOMRT_BIN BOOMRT_ECU_BIN FM_ACT_BIN OUT_INITRD
+#                                           [GAIN_SCALE [OVERRUN_WINDOW]]
 set -euo pipefail
-guest="$1"; sim_bin="$2"; ecu_bin="$3"; act_bin="$4"; out="$5"
+guest="$1"; sim_bin="$2"; ecu_bin="$3"; act_bin="$4"; out="$5"; gain_scale="${6:-1}"; window="${7:-}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 # shellcheck disable=SC1091
@@ -50,7 +58,18 @@ done
 cp "$sim_bin" "$stage/fm/boomrt"
 cp "$ecu_bin" "$stage/fm/boomrt-ecu"
 cp "$act_bin" "$stage/fm/fm-act"
-cp "$root/config/f450_boom.toml" "$stage/fm/f450_boom.toml"
+awk -v k="$gain_scale" -v w="$window" '
+  /^(kp|kd) = \[/ {
+    line = $0; sub(/\].*/, "", line); head = line; sub(/\[.*/, "", head); sub(/^[^[]*\[/, "", line)
+    n = split(line, v, ","); out = head "["
+    for (i = 1; i <= n; ++i) out = out (i > 1 ? ", " : "") sprintf("%.1f", v[i] * k)
+    print out "]  # config/f450_boom.toml x " k " (tests/hil/build-fault-initramfs.sh)"; next
+  }
+  w != "" && /^overrun_window_ticks *=/ {
+    print "overrun_window_ticks = " w "  # the HIL rate'"'"'s 1 s (tests/hil/build-fault-initramfs.sh)"; next
+  }
+  { print }' "$root/config/f450_boom.toml" >"$stage/fm/f450_boom.toml"
+grep -E '^(kp|kd|overrun_window_ticks) = ' "$stage/fm/f450_boom.toml" >&2
 cp "$here"/fault-matrix/cases/*.toml "$stage/fm/cases/"
 cp "$here/fault-matrix/judge-case.awk" "$stage/fm/"
 cp "$here/fault-matrix/guest-fault-matrix.sh" "$stage/init"

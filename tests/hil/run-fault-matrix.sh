@@ -13,9 +13,12 @@
 # The guest's BOOMRT_HIL_RESULT line becomes this script's exit code.
 # env: BOOMRT_CACHE (downloads, default ~/.cache/boomrt), BOOMRT_FM_BUILD (build
 #      folder, default build/hil-fault-aarch64), BOOMRT_FM_RATE (control rate of
-#      both programs in the guest, default 1000 Hz), BOOMRT_FM_MARGIN_MS (TCG jitter
+#      both programs in the guest, default 100 Hz: an emulated aarch64 keeps neither
+#      program at 1 kHz, see RESULTS.md), BOOMRT_FM_GAIN_SCALE (kp, kd factor, default rate / 1000),
+#      BOOMRT_FM_MARGIN_MS (TCG jitter
 #      allowance on each reaction bound, default 60), BOOMRT_FM_TIMEOUT (seconds for
-#      the VM, default 900), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
+#      the VM, default 900), BOOMRT_FM_PROBE=HZ[,HZ..] (boomrt-ecu alone first at
+#      these rates, its loop report printed), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
 #      build folder), BOOMRT_JOBS.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -33,7 +36,7 @@ done
 export BOOMRT_CACHE="${BOOMRT_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/boomrt}"
 jobs="${BOOMRT_JOBS:-2}"
 build="${BOOMRT_FM_BUILD:-$root/build/hil-fault-aarch64}"
-rate="${BOOMRT_FM_RATE:-1000}"
+rate="${BOOMRT_FM_RATE:-100}"
 margin="${BOOMRT_FM_MARGIN_MS:-60}"
 timeout_s="${BOOMRT_FM_TIMEOUT:-900}"
 log() { echo "fault-matrix: $*" >&2; }
@@ -61,10 +64,13 @@ act_bin="$build/fault-matrix/fm-act"
 aarch64-linux-gnu-gcc -static -O2 -std=c11 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror \
   -o "$act_bin" "$here/fault-matrix/fm_act.c"
 initrd="$build/fault-matrix/initrd.gz"
-"$here/build-fault-initramfs.sh" "$guest" "$sim_bin" "$ecu_bin" "$act_bin" "$initrd"
+gain_scale="${BOOMRT_FM_GAIN_SCALE:-$(awk -v r="$rate" 'BEGIN { print (r >= 1000 ? 1 : r / 1000) }')}"
+window="$(awk -v r="$rate" 'BEGIN { printf "%d", (r >= 1000 ? 1000 : r) }')"
+"$here/build-fault-initramfs.sh" "$guest" "$sim_bin" "$ecu_bin" "$act_bin" "$initrd" "$gain_scale" "$window"
 
 append="console=ttyAMA0 panic=-1 quiet boomrt_fm_rate=$rate boomrt_fm_margin_ms=$margin"
 [ -n "$only" ] && append="$append boomrt_fm_only=$only"
+[ -n "${BOOMRT_FM_PROBE:-}" ] && append="$append boomrt_fm_probe=$BOOMRT_FM_PROBE"
 out="$build/fault-matrix/console.log"
 log "booting (2 vCPUs, 1 GiB, timeout ${timeout_s}s); console log: $out"
 t_boot=$(date +%s)
@@ -91,7 +97,7 @@ table="$(mktemp)"; trap 'rm -f "$table"' EXIT
     echo "| $c | $(field detected "$line") | $(field reaction "$line") | $(field recovered "$line") | held (${disp:-?} rad/m), driven $(field driven "$line") periods | $p |"
   done < <(grep -a '^BOOMRT_FM case=' "$out" || true)
 } >"$table"
-grep -a '^BOOMRT_HIL' "$out" | grep -av '^BOOMRT_HIL_RESULT' | tr -d '\r' || true
+grep -a '^BOOMRT_HIL\|^BOOMRT_FM_PROBE' "$out" | grep -av '^BOOMRT_HIL_RESULT' | tr -d '\r' || true
 grep -a '^BOOMRT_FM case=' "$out" | tr -d '\r' || true
 echo
 cat "$table"
@@ -105,7 +111,8 @@ results_md="$build/fault-matrix/RESULTS.md"
   echo "Run $(date -u '+%Y-%m-%d %H:%M UTC') by \`tests/hil/run-fault-matrix.sh\` on $(uname -m) host"
   echo "\`$(hostname)\` ($(nproc) CPUs, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)):"
   echo "guest Debian arm64 kernel $KERNEL_VERSION under qemu-system-aarch64 TCG (cortex-a72, 2 vCPUs, 1 GiB),"
-  echo "\`boomrt sim --can vcan0\` (the plant) and \`boomrt-ecu --can vcan0 --no-rt\` as two processes at ${rate} Hz."
+  echo "\`boomrt sim --can vcan0\` (the plant) and \`boomrt-ecu --can vcan0 --no-rt\` as two processes at ${rate} Hz"
+  echo "(config/f450_boom.toml with kp and kd x ${gain_scale} and overrun_window_ticks = ${window}, 1 s)."
   echo "VM ${vm_s} s, whole run ${total_s} s. Result: ${result:-none}."
   echo
   echo "Detection is the first ControllerStatus (10 Hz) the plant saw with the ECU not running, after the"

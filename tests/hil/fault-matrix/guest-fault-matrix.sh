@@ -7,10 +7,14 @@
 # run in one BOOMRT_HIL_RESULT line, which the host reads.
 # Kernel command line: boomrt_fm_rate=HZ (control rate of both programs, default
 # 1000), boomrt_fm_only=CASE[,CASE] (run only these), boomrt_fm_margin_ms=MS (TCG
-# jitter allowance on every reaction bound, default 60).
+# jitter allowance on every reaction bound, default 60), boomrt_fm_probe=HZ[,HZ..]
+# (boomrt-ecu alone first, its loop report at each rate).
 /bin/busybox --install -s /bin
 export PATH=/bin:/usr/bin
 export LD_LIBRARY_PATH=/lib/aarch64-linux-gnu
+# Resolve every symbol at load: a lazy PLT fix-up on a function's first call costs
+# the emulated ECU whole periods in its first ticks (overruns, a latched FAULT).
+export LD_BIND_NOW=1
 mount -t proc proc /proc
 mount -t sysfs sysfs /sys
 mount -t devtmpfs devtmpfs /dev 2>/dev/null
@@ -31,10 +35,19 @@ only="$(cmdline_value boomrt_fm_only)"
 margin_ms="$(cmdline_value boomrt_fm_margin_ms)"; margin_ms="${margin_ms:-60}"
 echo "BOOMRT_HIL guest: $(uname -r), $(nproc) CPUs, vcan0 up, rate ${rate} Hz, margin ${margin_ms} ms"
 
-# The fault state machine's reaction times: control::FaultConfig defaults
-# (config/f450_boom.toml sets no [control.fault]); ControllerStatus goes out at
-# 10 Hz (ecu::kEcuStatusPeriodUs), so the plant sees a state up to 100 ms late.
-STALE_TICKS=10; RECOVER_TICKS=5; ESTIMATOR_LOST_TICKS=50; STARTUP_TICKS=2000; OVERRUN_LIMIT=5
+# The fault state machine's reaction times, from the machine file both programs run
+# ([control.fault], [control.estimator] max_rejects; the defaults of
+# control::FaultConfig where a key is absent). ControllerStatus goes out at 10 Hz
+# (ecu::kEcuStatusPeriodUs), so the plant sees a state up to 100 ms late.
+key() {  # key() TABLE KEY DEFAULT
+  v="$(awk -v t="[$1]" -v k="$2" '$0 ~ /^\[/ { in_t = ($1 == t) } in_t && $1 == k && $2 == "=" { print $3; exit }' /fm/f450_boom.toml)"
+  echo "${v:-$3}"
+}
+STALE_TICKS="$(key control.fault stale_after_ticks 10)"
+STARTUP_TICKS="$(key control.fault startup_timeout_ticks 2000)"
+OVERRUN_LIMIT="$(key control.fault overrun_limit 5)"
+OVERRUN_WINDOW="$(key control.fault overrun_window_ticks 1000)"
+ESTIMATOR_LOST_TICKS="$(key control.estimator max_rejects 50)"
 STATUS_MS=100; CMD_TIMEOUT_MS=20; HOLD_TOL=0.02
 dt="$(awk -v r="$rate" 'BEGIN { printf "%.9g", 1 / r }')"
 ms_of_ticks() { awk -v n="$1" -v r="$rate" 'BEGIN { printf "%.1f", n * 1000 / r }'; }
@@ -46,7 +59,8 @@ json_str() { grep -o "\"$2\":\"[^\"]*\"" "$1" | head -n 1 | cut -d: -f2 | tr -d 
 pass=0; failn=0; total=0
 ECU_PID=""
 start_ecu() {  # $1 out dir, $2 seconds
-  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --rate "$rate" --seconds "$2" \
+  # One vCPU each: the ECU's loop on CPU 1, the plant on CPU 0.
+  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --cpu 1 --rate "$rate" --seconds "$2" \
     >"$1/ecu.out" 2>"$1/ecu.log" &
   ECU_PID=$!
 }
@@ -73,12 +87,16 @@ run_case() {
   scen="/fm/cases/$c.toml"
   dur="$(sed -n 's/^duration = //p' "$scen")"
   t_case=$(date +%s)
-  # The plant first (its t = 0 is 100 ms after its set-up), the ECU at once after:
-  # the ECU's start-up timeout (2 s) must not run out while the plant loads.
-  /fm/boomrt sim --can vcan0 --scenario "$scen" --config /fm/f450_boom.toml --rate "$rate" \
+  # The ECU first, and the plant once the ECU's loop runs and its first ticks (page
+  # faults, cold caches: overruns in an emulator) are a second behind it, so they
+  # cannot join the case's own overruns in one window.
+  start_ecu "$out" "$(awk -v d="$dur" 'BEGIN { print d + 60 }')"
+  i=0
+  until grep -q "controller" "$out/ecu.log" 2>/dev/null || [ $i -ge 100 ]; do sleep 0.1; i=$((i + 1)); done
+  sleep 1.2
+  taskset -c 0 /fm/boomrt sim --can vcan0 --scenario "$scen" --config /fm/f450_boom.toml --rate "$rate" \
     --out "$out" --no-plots >"$out/sim.out" 2>"$out/sim.log" &
   sim_pid=$!
-  start_ecu "$out" "$(awk -v d="$dur" 'BEGIN { print d + 30 }')"
   act_pid=""
   if [ $# -gt 0 ]; then
     acts=""
@@ -106,6 +124,7 @@ judge_case() {
   fi
   [ "$act_rc" -eq 0 ] || why="$why harness_exit_$act_rc"
   echo "BOOMRT_FM_SUMMARY $c $(cat "$s")"
+  echo "BOOMRT_FM_ECU $c $(grep -E '^loop:|^  can:|^  node:' "$out/ecu.log" | tr '\n' '|')"
   [ -s "$out/act.out" ] && echo "BOOMRT_FM_ACT $c $(tr '\n' ' ' <"$out/act.out")"
   fstart="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"start_s":[^,]*' | head -n 1 | cut -d: -f2)"
   fend="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"end_s":[^,]*' | head -n 1 | cut -d: -f2)"
@@ -142,7 +161,8 @@ judge_case() {
     fault)
       [ "$fault_ms" != "-" ] || why="$why no_FAULT"
       [ "$fault_ms" != "-" ] && { le "$fault_ms" "$bound_ms" || why="$why fault_${fault_ms}ms_over_${bound_ms}ms"; }
-      [ -z "$want_code" ] || [ "$code" = "$want_code" ] || why="$why fault_code_${code}_not_${want_code}"
+      # fault_code = cause | envelope reason << 8 (ecu::fault_code)
+      [ -z "$want_code" ] || [ $((code % 256)) = "$want_code" ] || why="$why fault_cause_$((code % 256))_not_${want_code}"
       [ "$(get effort_nr)" = 0 ] || why="$why effort_while_fault_$(get effort_nr)" ;;
     none|actuators)
       [ "$det_ms" = "-" ] || why="$why ecu_reacted_${reaction}_at_${det_ms}ms" ;;
@@ -163,7 +183,7 @@ judge_case() {
   shown_det="$det_ms ms"; [ "$det_ms" = "-" ] && shown_det="-"
   [ "$expect" = fault ] && [ "$reaction" = "HOLD->FAULT" ] && shown_det="$det_ms ms (FAULT $fault_ms ms)"
   [ "$expect" = actuators ] && shown_det="- (actuators held $act_ms ms)"
-  shown_reac="$reaction"; [ "$expect" = fault ] && shown_reac="$reaction code $code"
+  shown_reac="$reaction"; [ "$fault_t" != "-1.0000" ] && shown_reac="$reaction (cause $((code % 256)))"
   p=1; [ -z "$why" ] || p=0
   echo "BOOMRT_FM case=$c pass=$p detected=\"$shown_det\" reaction=\"$shown_reac\" recovered=\"$rec\" plant_detected_ms=${plant_det} plant_reaction=${plant_reac} driven=${driven} held_disp=$(get held_disp) fault_disp=$(get flt_disp) rows=$rows wall_over_sim=$realtime ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$wall_case why=\"${why# }\""
   if [ "$p" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
@@ -185,7 +205,7 @@ startup_case() {
   start_ecu "$out" 60
   until_s="$(awk -v n="$STARTUP_TICKS" -v r="$rate" 'BEGIN { printf "%.0f", n / r + 1.5 }')"
   sleep "$until_s"
-  /fm/boomrt sim --can vcan0 --scenario /fm/cases/$c.toml --config /fm/f450_boom.toml --rate "$rate" \
+  taskset -c 0 /fm/boomrt sim --can vcan0 --scenario /fm/cases/$c.toml --config /fm/f450_boom.toml --rate "$rate" \
     --out "$out" --no-plots >"$out/sim.out" 2>"$out/sim.log"
   sim_rc=$?
   kill "$dump_pid" 2>/dev/null; wait "$dump_pid" 2>/dev/null
@@ -238,14 +258,26 @@ judge_startup() {
 M="$margin_ms"
 hold_bound="$(awk -v n="$STALE_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
 lost_bound="$(awk -v n="$ESTIMATOR_LOST_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
-# Bus down 300 ms: the ECU's HOLD can only be seen once the bus is back.
-bus_bound="$(awk -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", 300 + s + m }')"
+# Bus down 300 ms: the ECU's HOLD can only be seen once the bus is back, in its next
+# status (up to 100 ms) after the ECU's socket sees the link up again.
+bus_bound="$(awk -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", 300 + 2 * s + m }')"
 act_bound="$(awk -v t="$CMD_TIMEOUT_MS" -v r="$rate" -v m="$M" 'BEGIN { printf "%.0f", t + 2000 / r + m }')"
-# Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th (5th) ends at 0.64 s.
-burst_bound="$(awk -v s="$STATUS_MS" -v m="$M" -v r="$rate" 'BEGIN { printf "%.0f", 640 + 2000 / r + s + m }')"
+# Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th ends at
+# 40 + 150 (limit - 1) ms (0.64 s for 5), its overrun is seen on the next tick.
+burst_bound="$(awk -v k="$OVERRUN_LIMIT" -v s="$STATUS_MS" -v m="$M" -v r="$rate" 'BEGIN { printf "%.0f", 40 + 150 * (k - 1) + 2000 / r + s + m }')"
+echo "BOOMRT_HIL fault config: stale_after_ticks $STALE_TICKS, startup_timeout_ticks $STARTUP_TICKS, overrun_limit $OVERRUN_LIMIT in overrun_window_ticks $OVERRUN_WINDOW, estimator max_rejects $ESTIMATOR_LOST_TICKS; $(grep -E '^(kp|kd) = ' /fm/f450_boom.toml | cut -d'#' -f1 | tr '\n' ' ')"
 echo "BOOMRT_HIL bounds [ms]: hold $hold_bound, estimator-lost fault $lost_bound, bus-down $bus_bound, actuators $act_bound, overrun burst $burst_bound (ticks of $(ms_of_ticks 1) ms + ${STATUS_MS} ms status period + ${M} ms margin)"
 
 mkdir -p /tmp/out
+# boomrt_fm_probe=HZ[,HZ..]: first, boomrt-ecu alone for 4 s at each rate, its loop
+# report on the console (does the emulated guest keep the rate?).
+probe="$(cmdline_value boomrt_fm_probe)"
+for r in $(echo "$probe" | tr ',' ' '); do
+  mkdir -p "/tmp/out/probe-$r"
+  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --rate "$r" --seconds 4 \
+    >/dev/null 2>"/tmp/out/probe-$r/ecu.log"
+  sed "s/^/BOOMRT_FM_PROBE $r Hz: /" "/tmp/out/probe-$r/ecu.log"
+done
 t_all=$(date +%s)
 startup_case
 run_case sensor-silence hold "$hold_bound" "" yes
