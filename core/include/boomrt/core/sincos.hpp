@@ -5,8 +5,10 @@
 // joint angle), sin and cos of k pi/32 come from a 64-entry table and those of r
 // from short Taylor polynomials (the first term left out is below 5e-18), so
 //   sin x = sin(k pi/32) + (sin(k pi/32) (cos r - 1) + cos(k pi/32) sin r)
-// is within an ulp or so of libm's at about a fifth of its instructions, the same
-// number for every angle. Other scalars use <cmath>.
+// stays within half a machine epsilon of libm's (measured over +-1e5 rad;
+// sincos_test allows 4) at a third of its instructions (about 45 against 130 on
+// x86-64), the same number for every angle, and without the quadrant logic of a
+// [-pi/4, pi/4] reduction. Other scalars use <cmath>.
 #include <array>
 #include <cmath>
 #include <cstdint>
