@@ -19,8 +19,6 @@ namespace boomrt::test {
 namespace {
 
 constexpr double kDt = 0.001;
-using Node = ecu::EcuNode<double, 5>;
-using Set = can::MessageSet<double, 5>;
 
 VecN<double, 5> pose(double a, double b, double c, double d, double e) {
   VecN<double, 5> q;
@@ -28,29 +26,32 @@ VecN<double, 5> pose(double a, double b, double c, double d, double e) {
   return q;
 }
 
-struct Rig {
-  config::MachineConfig<5> cfg;
-  Model<double, 5> boom;
+template <int N>
+struct RigN {
+  using Node = ecu::EcuNode<double, N>;
+  using Set = can::MessageSet<double, N>;
+  config::MachineConfig<N> cfg;
+  Model<double, N> boom;
   truck::TruckModel<double> truck;
-  ecu::ExecutiveConfig<double, 5> ecfg;
+  ecu::ExecutiveConfig<double, N> ecfg;
   can::CanAddressing addr{};
   Node node;
-  Node::TxFrames tx;
-  can::RxDispatcher<double, 5> boom_side;  // the actuators and a telemetry listener
-  BoomPlant<5> plant;
+  typename Node::TxFrames tx;
+  can::RxDispatcher<double, N> boom_side;  // the actuators and a telemetry listener
+  BoomPlant<N> plant;
   std::uint64_t now_us = 1'000'000;
   std::uint64_t ticks = 0;
   bool sensors = true;
   std::uint8_t position_counter = 0;
   std::uint8_t set_point_counter = 0;
   can::CommandMode actuator_mode = can::CommandMode::kDisabled;
-  VecN<double, 5> actuator_effort = VecN<double, 5>::Zero();
+  VecN<double, N> actuator_effort = VecN<double, N>::Zero();
   std::uint64_t commands_received = 0;
   std::uint64_t kind_frames[16] = {};  // frames sent by the ECU, by MessageKind
 
-  Rig() {
+  explicit RigN(const char* file = "/config/f450_boom.toml") {
     config::ConfigError err;
-    EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
+    EXPECT_TRUE(config::load_machine<N>(std::string(BOOMRT_SOURCE_DIR) + file, cfg, err))
         << err.to_string();
     EXPECT_TRUE(config::build_model_from(cfg, boom, err)) << err.to_string();
     truck::TruckField f;
@@ -62,23 +63,23 @@ struct Rig {
   }
 
   std::array<can::Frame, Set::Positions::kSpec.frames> position_frames() {
-    can::JointPositions<double, 5> p;
-    const VecN<double, 5> m = plant.measured();
-    for (int i = 0; i < 5; ++i) p.position_rad_or_m[static_cast<std::size_t>(i)] = m[i];
+    can::JointPositions<double, N> p;
+    const VecN<double, N> m = plant.measured();
+    for (int i = 0; i < N; ++i) p.position_rad_or_m[static_cast<std::size_t>(i)] = m[i];
     std::array<can::Frame, Set::Positions::kSpec.frames> f{};
-    EXPECT_EQ(can::encode_all<Set::Positions>(p, position_counter, addr, f), can::EncodeStatus::kOk);
+    EXPECT_EQ(can::encode_all<typename Set::Positions>(p, position_counter, addr, f), can::EncodeStatus::kOk);
     position_counter = can::next_alive_counter(position_counter);
     return f;
   }
 
-  void send_set_point(const VecN<double, 5>& target, double move_time_s, std::uint8_t sequence, bool reset = false) {
-    can::SetPoint<double, 5> sp;
-    for (int i = 0; i < 5; ++i) sp.position_rad_or_m[static_cast<std::size_t>(i)] = target[i];
+  void send_set_point(const VecN<double, N>& target, double move_time_s, std::uint8_t sequence, bool reset = false) {
+    can::SetPoint<double, N> sp;
+    for (int i = 0; i < N; ++i) sp.position_rad_or_m[static_cast<std::size_t>(i)] = target[i];
     sp.move_time_s = move_time_s;
     sp.sequence = sequence;
     sp.reset_request = reset;
     std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
-    ASSERT_EQ(can::encode_all<Set::SetPoint>(sp, set_point_counter, addr, f), can::EncodeStatus::kOk);
+    ASSERT_EQ(can::encode_all<typename Set::SetPoint>(sp, set_point_counter, addr, f), can::EncodeStatus::kOk);
     set_point_counter = can::next_alive_counter(set_point_counter);
     for (const can::Frame& x : f) node.receive(x, now_us);
   }
@@ -98,7 +99,7 @@ struct Rig {
       ++commands_received;
       const auto& c = boom_side.joint_commands().value();
       actuator_mode = c.mode;
-      for (int i = 0; i < 5; ++i) actuator_effort[i] = c.effort_Nm_or_N[static_cast<std::size_t>(i)];
+      for (int i = 0; i < N; ++i) actuator_effort[i] = c.effort_Nm_or_N[static_cast<std::size_t>(i)];
     }
     plant.step(actuator_effort, actuator_mode, kDt);
     now_us += 1000;
@@ -122,6 +123,8 @@ struct Rig {
     ASSERT_EQ(state(), control::SystemState::kRun);
   }
 };
+
+using Rig = RigN<5>;
 
 TEST(EcuNode, ReachesASetPointSentAsAFrameWithTheShippedGains) {
   Rig rig;
@@ -294,6 +297,28 @@ TEST(EcuNode, ASetPointInInitIsRefusedAndSaidSoOnTheBus) {
   EXPECT_EQ(rig.node.output().counters.set_points_refused, 1U);
   EXPECT_TRUE(rig.boom_side.envelope_status().value().set_point_refused);
   EXPECT_EQ(rig.boom_side.envelope_status().value().set_point_sequence, 42);
+}
+
+TEST(EcuNode, PaperFourJointBoomSettlesWithItsFileDefaults) {
+  RigN<4> rig("/config/paper_4joint.toml");
+  VecN<double, 4> start;
+  start << 0.785398, 0.261799, 0, 0;  // the paper's Simulation 2
+  rig.plant.q = start;
+  rig.run_until_running();
+  VecN<double, 4> target;
+  target << 0.785398, 0.261799, 0.523599, 0.3;
+  VecN<double, 4> lo = VecN<double, 4>::Constant(1e9), hi = VecN<double, 4>::Constant(-1e9);
+  for (int k = 0; k < 10000; ++k) {
+    if (k % 100 == 0) rig.send_set_point(target, 3.0, 1);
+    rig.tick();
+    if (k >= 9000) {
+      lo = lo.cwiseMin(rig.plant.q);
+      hi = hi.cwiseMax(rig.plant.q);
+    }
+  }
+  EXPECT_EQ(rig.state(), control::SystemState::kRun);
+  EXPECT_LT((rig.plant.q - target).cwiseAbs().maxCoeff(), 0.002) << rig.plant.q.transpose();
+  EXPECT_LT((hi - lo).maxCoeff(), 1e-4) << (hi - lo).transpose();
 }
 
 TEST(EcuNode, TwentyThousandClosedLoopTicksAllocateNothing) {
