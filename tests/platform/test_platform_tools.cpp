@@ -83,14 +83,18 @@ TEST(LoopbenchTool, NoCyclictestGivesNull) {
 }
 
 TEST(EcuTool, BadArgumentsExitTwo) {
-  for (const char* args : {"", "--can", "--can vcan0 --rate 0", "--can vcan0 --rate x", "--can vcan0 --what"}) {
+  for (const char* args : {"", "--can", "--can vcan0 --rate 0", "--can vcan0 --rate x", "--can vcan0 --what",
+                           "--can vcan0 --controller", "--can vcan0 --controller pid"}) {
     const ToolResult r = run_tool(BOOMRT_ECU_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
     EXPECT_NE(r.err.find("boomrt-ecu: "), std::string::npos) << r.err;
   }
+  const ToolResult law = run_tool(BOOMRT_ECU_EXE, "--can vcan0 --controller pid");
+  EXPECT_NE(law.err.find("--controller needs pd, pd-gravity or computed-torque"), std::string::npos) << law.err;
   const ToolResult help = run_tool(BOOMRT_ECU_EXE, "--help");
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--can"), std::string::npos);
+  EXPECT_NE(help.out.find("--controller"), std::string::npos);
 }
 
 TEST(EcuTool, UnusableCanInterfaceIsAClearErrorNotACrash) {
