@@ -18,7 +18,8 @@
 #      BOOMRT_FM_MARGIN_MS (TCG jitter
 #      allowance on each reaction bound, default 60), BOOMRT_FM_TIMEOUT (seconds for
 #      the VM, default 900), BOOMRT_FM_PROBE=HZ[,HZ..] (boomrt-ecu alone first at
-#      these rates, its loop report printed), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
+#      these rates, its loop report printed), BOOMRT_FM_NO_RT=1 (boomrt-ecu --no-rt
+#      in the guest instead of SCHED_FIFO), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
 #      build folder), BOOMRT_JOBS.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -71,6 +72,7 @@ window="$(awk -v r="$rate" 'BEGIN { printf "%d", (r >= 1000 ? 1000 : r) }')"
 append="console=ttyAMA0 panic=-1 quiet boomrt_fm_rate=$rate boomrt_fm_margin_ms=$margin"
 [ -n "$only" ] && append="$append boomrt_fm_only=$only"
 [ -n "${BOOMRT_FM_PROBE:-}" ] && append="$append boomrt_fm_probe=$BOOMRT_FM_PROBE"
+no_rt=""; [ "${BOOMRT_FM_NO_RT:-0}" = 1 ] && { no_rt=1; append="$append boomrt_fm_no_rt=1"; }
 out="$build/fault-matrix/console.log"
 log "booting (2 vCPUs, 1 GiB, timeout ${timeout_s}s); console log: $out"
 t_boot=$(date +%s)
@@ -87,14 +89,15 @@ fi
 field() { sed -n "s/.* $1=\"\\([^\"]*\\)\".*/\\1/p; t; s/.* $1=\\([^ ]*\\).*/\\1/p" <<<"$2"; }
 table="$(mktemp)"; trap 'rm -f "$table"' EXIT
 {
-  echo "| case | detected after | reaction | recovered | boom (max move while not running) | pass |"
-  echo "|---|---|---|---|---|---|"
+  echo "| case | detected after | reaction | recovered | max joint move while not running | driven periods | pass |"
+  echo "|---|---|---|---|---|---|---|"
   while IFS= read -r line; do
     line="${line%$'\r'}"
     c="$(field case "$line")"
     p="$(field pass "$line")"; [ "$p" = 1 ] && p=yes || p="NO: $(field why "$line")"
+    att="$(field attempts "$line")"; [ -n "$att" ] && [ "$att" != 1 ] && p="$p (attempt $att)"
     disp="$(field held_disp "$line")"; [ -n "$disp" ] || disp="$(field fault_disp "$line")"
-    echo "| $c | $(field detected "$line") | $(field reaction "$line") | $(field recovered "$line") | held (${disp:-?} rad/m), driven $(field driven "$line") periods | $p |"
+    echo "| $c | $(field detected "$line") | $(field reaction "$line") | $(field recovered "$line") | ${disp:-?} rad or m | $(field driven "$line") | $p |"
   done < <(grep -a '^BOOMRT_FM case=' "$out" || true)
 } >"$table"
 grep -a '^BOOMRT_HIL\|^BOOMRT_FM_PROBE' "$out" | grep -av '^BOOMRT_HIL_RESULT' | tr -d '\r' || true
@@ -111,13 +114,16 @@ results_md="$build/fault-matrix/RESULTS.md"
   echo "Run $(date -u '+%Y-%m-%d %H:%M UTC') by \`tests/hil/run-fault-matrix.sh\` on $(uname -m) host"
   echo "\`$(hostname)\` ($(nproc) CPUs, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)):"
   echo "guest Debian arm64 kernel $KERNEL_VERSION under qemu-system-aarch64 TCG (cortex-a72, 2 vCPUs, 1 GiB),"
-  echo "\`boomrt sim --can vcan0\` (the plant) and \`boomrt-ecu --can vcan0 --no-rt\` as two processes at ${rate} Hz"
+  echo "\`boomrt sim --can vcan0\` (the plant, vCPU 0) and \`boomrt-ecu --can vcan0 --cpu 1\` (SCHED_FIFO, locked memory${no_rt:+: no, --no-rt}) as two processes at ${rate} Hz"
   echo "(config/f450_boom.toml with kp and kd x ${gain_scale} and overrun_window_ticks = ${window}, 1 s)."
   echo "VM ${vm_s} s, whole run ${total_s} s. Result: ${result:-none}."
   echo
-  echo "Detection is the first ControllerStatus (10 Hz) the plant saw with the ECU not running, after the"
-  echo "fault started; the bounds are the fault state machine's ticks (control::FaultConfig defaults) plus the"
-  echo "100 ms status period plus a ${margin} ms margin for TCG jitter."
+  echo "Detection: the first ControllerStatus (10 Hz) the plant saw with the ECU not running after the fault"
+  echo "started; bounds: the fault state machine's ticks from the machine file's [control.fault] and"
+  echo "[control.estimator] max_rejects, plus the 100 ms status period, plus a ${margin} ms margin for TCG jitter."
+  echo "Driven periods: the plant's driven_while_not_running_periods (effort applied, a joint faster than"
+  echo "0.01 rad/s, while the ECU reported not running). How the cases work and what the failures mean:"
+  echo "tests/hil/fault-matrix/README.md."
   echo
   cat "$table"
 } >"$results_md"

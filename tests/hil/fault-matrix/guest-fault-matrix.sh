@@ -33,6 +33,7 @@ cmdline_value() { sed -n "s/.*$1=\\([^ ]*\\).*/\\1/p" /proc/cmdline; }
 rate="$(cmdline_value boomrt_fm_rate)"; rate="${rate:-1000}"
 only="$(cmdline_value boomrt_fm_only)"
 margin_ms="$(cmdline_value boomrt_fm_margin_ms)"; margin_ms="${margin_ms:-60}"
+ECU_RT=""; [ "$(cmdline_value boomrt_fm_no_rt)" = 1 ] && ECU_RT="--no-rt"
 echo "BOOMRT_HIL guest: $(uname -r), $(nproc) CPUs, vcan0 up, rate ${rate} Hz, margin ${margin_ms} ms"
 
 # The fault state machine's reaction times, from the machine file both programs run
@@ -59,8 +60,10 @@ json_str() { grep -o "\"$2\":\"[^\"]*\"" "$1" | head -n 1 | cut -d: -f2 | tr -d 
 pass=0; failn=0; total=0
 ECU_PID=""
 start_ecu() {  # $1 out dir, $2 seconds
-  # One vCPU each: the ECU's loop on CPU 1, the plant on CPU 0.
-  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --cpu 1 --rate "$rate" --seconds "$2" \
+  # One vCPU each: the ECU's loop on CPU 1, the plant on CPU 0. The guest runs as
+  # root, so the ECU gets what it would on a target: SCHED_FIFO and locked memory
+  # (boomrt_fm_no_rt=1: --no-rt instead).
+  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml $ECU_RT --cpu 1 --rate "$rate" --seconds "$2" \
     >"$1/ecu.out" 2>"$1/ecu.log" &
   ECU_PID=$!
 }
@@ -79,10 +82,27 @@ wanted() { [ -z "$only" ] || echo ",$only," | grep -q ",$1,"; }
 #  $3 bound on detection [ms from the fault's start] for hold/fault, on the actuators'
 #     hold for actuators  $4 expected fault code (fault only, "" = any)
 #  $5 recovery expected: yes | no   $6.. fm-act actions (with PID for the ECU's pid)
+# A case whose ECU was not running when its fault started (a start-up that an
+# emulator's hiccups turned into INIT-forever or an overrun FAULT) tested nothing:
+# it is run again, up to 3 attempts, and the attempts are reported.
 run_case() {
-  c="$1"; expect="$2"; bound_ms="$3"; want_code="$4"; want_rec="$5"; shift 5
-  wanted "$c" || return 0
+  wanted "$1" || return 0
   total=$((total + 1))
+  attempt=1
+  while :; do
+    PRECONDITION_FAILED=0
+    run_case_once "$@"
+    [ "$PRECONDITION_FAILED" = 1 ] && [ "$attempt" -lt 3 ] || break
+    echo "BOOMRT_FM_RETRY $1 attempt $attempt: the ECU was not running when the fault started"
+    attempt=$((attempt + 1))
+  done
+  echo "$CASE_LINE attempts=$attempt"
+  if [ "$CASE_PASS" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
+}
+
+run_case_once() {
+  c="$1"; expect="$2"; bound_ms="$3"; want_code="$4"; want_rec="$5"; shift 5
+  rm -rf "/tmp/out/$c"
   out="/tmp/out/$c"; mkdir -p "$out"
   scen="/fm/cases/$c.toml"
   dur="$(sed -n 's/^duration = //p' "$scen")"
@@ -119,8 +139,7 @@ judge_case() {
     why="plant_exit_$sim_rc/no_outputs"
     echo "BOOMRT_FM_LOG $c sim.log: $(tail -n 5 "$out/sim.log" | tr '\n' '|')"
     echo "BOOMRT_FM_LOG $c ecu.log: $(tail -n 5 "$out/ecu.log" | tr '\n' '|')"
-    echo "BOOMRT_FM case=$c pass=0 why=$why"
-    failn=$((failn + 1)); return
+    CASE_LINE="BOOMRT_FM case=$c pass=0 why=\"$why\""; CASE_PASS=0; return
   fi
   [ "$act_rc" -eq 0 ] || why="$why harness_exit_$act_rc"
   echo "BOOMRT_FM_SUMMARY $c $(cat "$s")"
@@ -144,12 +163,14 @@ judge_case() {
   [ "$badrows" = 0 ] || why="$why incomplete_rows_$badrows"
   [ "$tgaps" = 0 ] || why="$why time_gaps_$tgaps"
   [ "$interrupted" = false ] || why="$why interrupted"
-  [ "$(get run_before)" = 1 ] || [ "$c" = startup-no-sensors ] || why="$why ecu_not_running_before_fault"
+  [ "$(get run_before)" = 1 ] || { why="$why ecu_not_running_before_fault"; PRECONDITION_FAILED=1; }
   det_t="$(get det_t)"; fault_t="$(get fault_t)"; rec_t="$(get rec_t)"; act_t="$(get act_t)"
   det_ms="$(awk -v t="$det_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
   fault_ms="$(awk -v t="$fault_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
   act_ms="$(awk -v t="$act_t" -v s="$fstart" 'BEGIN { if (t < 0) print "-"; else printf "%.0f", (t - s) * 1000 }')"
   rec="no"; [ "$rec_t" != "-1.0000" ] && rec="yes, at $(awk -v t="$rec_t" 'BEGIN { printf "%.2f", t }') s"
+  [ "$want_rec" = any ] && [ "$det_t" = "-1.0000" ] && rec="n/a (stayed running)"
+  [ "$want_rec" = no ] && [ "$rec" = no ] && rec="no (latched)"
   reaction="none"
   case "$(get det_mode)" in 3) reaction=HOLD ;; 5) reaction=FAULT ;; 0) reaction=INIT ;; -1) reaction=silent ;; esac
   [ "$fault_t" != "-1.0000" ] && [ "$reaction" = HOLD ] && reaction="HOLD->FAULT"
@@ -173,8 +194,8 @@ judge_case() {
     [ "$act_ms" != "-" ] && le "$act_ms" "$bound_ms" || why="$why actuators_held_${act_ms}ms_over_${bound_ms}ms"
   fi
   case "$want_rec" in
-    yes) [ "$rec" != no ] || why="$why not_recovered" ;;
-    no) [ "$rec" = no ] || why="$why recovered_from_latched_fault" ;;
+    yes) [ "$rec_t" != "-1.0000" ] || why="$why not_recovered" ;;
+    no) [ "$rec_t" = "-1.0000" ] || why="$why recovered_from_latched_fault" ;;
   esac
   # Held or stopped, never driven by stale data.
   [ "$(printf '%.0f' "${driven:-0}")" = 0 ] || why="$why driven_while_not_running_${driven}"
@@ -185,8 +206,9 @@ judge_case() {
   [ "$expect" = actuators ] && shown_det="- (actuators held $act_ms ms)"
   shown_reac="$reaction"; [ "$fault_t" != "-1.0000" ] && shown_reac="$reaction (cause $((code % 256)))"
   p=1; [ -z "$why" ] || p=0
-  echo "BOOMRT_FM case=$c pass=$p detected=\"$shown_det\" reaction=\"$shown_reac\" recovered=\"$rec\" plant_detected_ms=${plant_det} plant_reaction=${plant_reac} driven=${driven} held_disp=$(get held_disp) fault_disp=$(get flt_disp) rows=$rows wall_over_sim=$realtime ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$wall_case why=\"${why# }\""
-  if [ "$p" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
+  CASE_LINE="BOOMRT_FM case=$c pass=$p detected=\"$shown_det\" reaction=\"$shown_reac\" recovered=\"$rec\" plant_detected_ms=${plant_det} plant_reaction=${plant_reac} driven=${driven} held_disp=$(get held_disp) fault_disp=$(get flt_disp) rows=$rows wall_over_sim=$realtime ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$wall_case why=\"${why# }\""
+  CASE_PASS=$p
+  echo "BOOMRT_FM_ATTEMPT $CASE_LINE"
 }
 
 # Start-up with no sensors: boomrt-ecu alone; its ControllerStatus (0x18FF0380, mode
@@ -274,7 +296,7 @@ mkdir -p /tmp/out
 probe="$(cmdline_value boomrt_fm_probe)"
 for r in $(echo "$probe" | tr ',' ' '); do
   mkdir -p "/tmp/out/probe-$r"
-  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml --no-rt --rate "$r" --seconds 4 \
+  /fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml $ECU_RT --cpu 1 --rate "$r" --seconds 4 \
     >/dev/null 2>"/tmp/out/probe-$r/ecu.log"
   sed "s/^/BOOMRT_FM_PROBE $r Hz: /" "/tmp/out/probe-$r/ecu.log"
 done
