@@ -114,6 +114,15 @@ run_case_once() {
   i=0
   until grep -q "controller" "$out/ecu.log" 2>/dev/null || [ $i -ge 100 ]; do sleep 0.1; i=$((i + 1)); done
   sleep 1.2
+  dump_pid=""
+  if [ $# -gt 0 ]; then
+    # The harness acts on the guest's clock; the plant logs its own time, which falls
+    # behind whenever it catches up after a hiccup. The arrival of each period's
+    # JointPositions frame 0 (0x08FF1081) maps one onto the other.
+    candump -L vcan0,08FF1081:1FFFFFFF >"$out/pos.log" 2>/dev/null &
+    dump_pid=$!
+    sleep 0.2
+  fi
   taskset -c 0 /fm/boomrt sim --can vcan0 --scenario "$scen" --config /fm/f450_boom.toml --rate "$rate" \
     --out "$out" --no-plots >"$out/sim.out" 2>"$out/sim.log" &
   sim_pid=$!
@@ -127,6 +136,7 @@ run_case_once() {
   fi
   wait "$sim_pid"; sim_rc=$?
   if [ -n "$act_pid" ]; then wait "$act_pid"; act_rc=$?; else act_rc=0; fi
+  [ -n "$dump_pid" ] && { kill "$dump_pid" 2>/dev/null; wait "$dump_pid" 2>/dev/null; }
   ip link set vcan0 up
   stop_ecu "$out"
   judge_case "$c" "$expect" "$bound_ms" "$want_code" "$want_rec" "$sim_rc" "$act_rc" "$(( $(date +%s) - t_case ))"
@@ -148,6 +158,24 @@ judge_case() {
   fstart="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"start_s":[^,]*' | head -n 1 | cut -d: -f2)"
   fend="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"end_s":[^,]*' | head -n 1 | cut -d: -f2)"
   fstart="${fstart:-0}"; fend="${fend:-0}"
+  if [ -s "$out/act.out" ] && [ -s "$out/pos.log" ]; then
+    # The harness's first and last action in the plant's time: the period whose
+    # positions frame went out when the action was done (frame k: period k).
+    map="$(awk -v dt="$dt" '
+      FNR == NR { d[++na] = substr($4, 6) + 0; if ($2 == "down") down = 1; next }
+      { t = substr($1, 2, length($1) - 2) + 0; if (k == 0) t0 = t; rel = t - t0
+        lag = rel - k * dt; if (lag > maxlag) maxlag = lag
+        for (i = 1; i <= na; ++i) if (!(i in at) && rel >= d[i] - 1e-9) at[i] = k * dt
+        ++k }
+      # While vcan0 is down the plant sends nothing and frame k is no longer period k:
+      # the end of a bus-down is its start plus the planned length.
+      END { if (down && (1 in at)) at[na] = at[1] + d[na] - d[1]
+            printf "%.4f %.4f %.4f", (1 in at) ? at[1] : -1, (na in at) ? at[na] : -1, maxlag }
+    ' "$out/act.out" "$out/pos.log")"
+    m_start="${map%% *}"; rest="${map#* }"; m_end="${rest%% *}"; PLANT_LAG="${rest#* }"
+    echo "BOOMRT_FM_MAP $c harness actions at plant t = $m_start .. $m_end s (planned $fstart .. $fend), plant behind the guest clock by up to $PLANT_LAG s"
+    if [ "$m_start" != "-1.0000" ] && [ "$m_end" != "-1.0000" ]; then fstart="$m_start"; fend="$m_end"; fi
+  fi
   j="$(awk -F, -v start="$fstart" -v end="$fend" -v dt="$dt" -f /fm/judge-case.awk "$out/run.csv")"
   echo "BOOMRT_FM_RUN $c $j"
   get() { echo "$j" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
