@@ -83,7 +83,8 @@ wanted() { [ -z "$only" ] || echo ",$only," | grep -q ",$1,"; }
 #     hold for actuators  $4 expected fault code (fault only, "" = any)
 #  $5 recovery expected: yes | no   $6.. fm-act actions (with PID for the ECU's pid)
 # A case whose ECU was not running when its fault started (a start-up that an
-# emulator's hiccups turned into INIT-forever or an overrun FAULT) tested nothing:
+# emulator's hiccups turned into INIT-forever or an overrun FAULT, or a hiccup that
+# put it in HOLD just before) tested nothing:
 # it is run again, up to 3 attempts, and the attempts are reported.
 run_case() {
   wanted "$1" || return 0
@@ -169,7 +170,10 @@ judge_case() {
         ++k }
       # While vcan0 is down the plant sends nothing and frame k is no longer period k:
       # the end of a bus-down is its start plus the planned length.
-      END { if (down && (1 in at)) at[na] = at[1] + d[na] - d[1]
+      # candump ends when the link goes down: then the fault started in the period
+      # after the last frame it saw.
+      END { if (!(1 in at) && k > 0) at[1] = k * dt
+            if (down && (1 in at)) at[na] = at[1] + d[na] - d[1]
             printf "%.4f %.4f %.4f", (1 in at) ? at[1] : -1, (na in at) ? at[na] : -1, maxlag }
     ' "$out/act.out" "$out/pos.log")"
     m_start="${map%% *}"; rest="${map#* }"; m_end="${rest%% *}"; PLANT_LAG="${rest#* }"

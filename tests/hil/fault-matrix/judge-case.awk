@@ -4,7 +4,7 @@
 #   tgaps       consecutive rows whose t_s step is not dt (a lost or repeated period)
 #   ecu         ecu_mode run-lengths "MODE@T,..." (-1 silent, 0 init, 2 run, 3 hold, 5 fault)
 #   cmd         command_mode run-lengths (0 disabled, 1 effort, 2 hold: what the actuators did)
-#   run_before  1 when the ECU reported run before the fault started
+#   run_before  1 when the ECU reported run on the last row before the fault started
 #   det_t       first t >= start with ecu_mode not run (-1: none); det_mode its mode
 #   fault_t     first t >= start with ecu_mode fault (-1: none); fault_code its code
 #   rec_t       first t >= end, after det_t, with ecu_mode run again (-1: none)
@@ -37,7 +37,7 @@ NR == 1 {
   if (m != prev_m) { ecu = ecu (ecu == "" ? "" : ",") m "@" sprintf("%.3f", t); prev_m = m }
   if (c != prev_c) { cmd = cmd (cmd == "" ? "" : ",") c "@" sprintf("%.3f", t); prev_c = c }
   if (m == 2) was_run = 1
-  if (t < start - 1e-9 && m == 2) run_before = 1
+  if (t < start - 1e-9) run_before = (m == 2)
   if (t >= start - 1e-9) {
     if (det_t < 0 && m != 2) { det_t = t; det_mode = m }
     if (fault_t < 0 && m == 5) { fault_t = t; fault_code = $cf + 0 }
