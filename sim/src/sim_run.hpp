@@ -57,10 +57,11 @@ struct FaultReaction {
   std::string kind;
   double start_s = 0, end_s = 0;
   std::optional<double> detected_after_ms;  // first ECU state other than running after the start
-  std::string reaction = "none";            // the state it went to
+  std::string reaction = "none";            // the states it went through, e.g. "hold->fault"
+  std::string last_state;
   std::optional<double> recovered_at_s;     // back to running after the fault ended
-  std::uint64_t driven_while_not_running = 0;  // periods the boom was driven (effort) while the ECU
-                                                // reported it was not running
+  std::uint64_t driven_while_not_running = 0;  // periods in effort mode in which a joint sped up
+                                                // while the ECU reported it was not running
 };
 
 const char* controller_mode_name(can::ControllerMode m);
@@ -130,9 +131,9 @@ class SimRun {
   SettlingMeter<N> meter_;
   RunLog log_{};
   struct Columns {
-    int t = 0, q = 0, qd = 0, effort_cmd = 0, effort = 0, mount = 0, cg = 0, loads = 0, lifted = 0;
+    int t = 0, q = 0, qd = 0, q_ref = 0, effort_cmd = 0, effort = 0, mount = 0, cg = 0, loads = 0, lifted = 0;
     int min_load_ratio = 0, cop_margin = 0, force_angle = 0, tip_over = 0, mode = 0, ecu_mode = 0, fault_code = 0;
-    int envelope_scale = 0, envelope_reason = 0;
+    int envelope_scale = 0, envelope_reason = 0, ecu_margin = 0, ecu_margin_predicted = 0;
   } col_{};
   std::vector<FaultReaction> reactions_;
   double min_cop_margin_m_ = 1e300;
@@ -141,6 +142,7 @@ class SimRun {
   bool tipped_ = false;
   std::uint64_t periods_ = 0;
   std::uint64_t effort_periods_ = 0;
+  Vec last_qd_ = Vec::Zero();
   std::uint64_t set_points_sent_ = 0;
 };
 

@@ -151,6 +151,7 @@ void SimRun<N>::setup_log() {
     const char* pri;
   } per_joint[] = {{&col_.q, "q_", "_rad", "_m"},
                    {&col_.qd, "qd_", "_radps", "_mps"},
+                   {&col_.q_ref, "qref_", "_rad", "_m"},
                    {&col_.effort_cmd, "effort_cmd_", "_Nm", "_N"},
                    {&col_.effort, "effort_", "_Nm", "_N"}};
   for (const auto& pj : per_joint) {
@@ -184,6 +185,8 @@ void SimRun<N>::setup_log() {
   col_.fault_code = log_.add("fault_code");
   col_.envelope_scale = log_.add("envelope_scale");
   col_.envelope_reason = log_.add("envelope_reason");
+  col_.ecu_margin = log_.add("ecu_margin_m");                  // EnvelopeStatus: the ECU's CoP margin now
+  col_.ecu_margin_predicted = log_.add("ecu_margin_predicted_m");  // and at the predicted pose
 }
 
 template <int N>
@@ -279,6 +282,8 @@ void SimRun<N>::log_row(double t_s, const can::JointCommands<double, N>& cmd) {
   for (int i = 0; i < N; ++i) {
     log_.set(col_.q + i, p.q[i]);
     log_.set(col_.qd + i, p.qd[i]);
+    // The ECU's reference: known here only in lockstep (not sent on the bus).
+    log_.set(col_.q_ref + i, ecu_ ? ecu_->output().reference.q[i] : std::nan(""));
     log_.set(col_.effort_cmd + i, cmd.effort_Nm_or_N[static_cast<std::size_t>(i)]);
     log_.set(col_.effort + i, p.effort_applied[i]);
   }
@@ -302,6 +307,9 @@ void SimRun<N>::log_row(double t_s, const can::JointCommands<double, N>& cmd) {
   log_.set(col_.fault_code, tel.controller_status.has ? tel.controller_status.value.fault_code : 0);
   log_.set(col_.envelope_scale, tel.envelope_status.has ? tel.envelope_status.value.velocity_scale : 1.0);
   log_.set(col_.envelope_reason, tel.envelope_status.has ? static_cast<double>(static_cast<int>(tel.envelope_status.value.reason)) : 0);
+  log_.set(col_.ecu_margin, tel.envelope_status.has ? tel.envelope_status.value.margin_m : std::nan(""));
+  log_.set(col_.ecu_margin_predicted,
+           tel.envelope_status.has ? tel.envelope_status.value.margin_predicted_m : std::nan(""));
   log_.write_row();
 }
 
@@ -320,14 +328,20 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
   const bool running = known && mode == can::ControllerMode::kActive;
   for (FaultReaction& r : reactions_) {
     if (t_s + 1e-9 < r.start_s) continue;
+    const std::string state = known ? controller_mode_name(mode) : "silent";
     if (!r.detected_after_ms && !running) {
       r.detected_after_ms = (t_s - r.start_s) * 1e3;
-      r.reaction = known ? controller_mode_name(mode) : "silent";
+      r.reaction = state;
+      r.last_state = state;
+    } else if (r.detected_after_ms && !r.recovered_at_s && !running && state != r.last_state) {
+      r.reaction += "->" + state;  // e.g. hold->fault
+      r.last_state = state;
     }
     if (r.detected_after_ms && !r.recovered_at_s && t_s >= r.end_s && running) r.recovered_at_s = t_s;
-    // Driven while the ECU said it was not running (HOLD drives to hold still, not to move):
-    // count periods with effort and a joint moving faster than 0.01 rad/s or m/s.
-    if (!running && cmd.mode == can::CommandMode::kEffort && p.qd.cwiseAbs().maxCoeff() > 0.01) {
+    // Driven while the ECU said it was not running: a period in effort mode in which
+    // some joint sped up (by more than 1 mrad/s or 1 mm/s); holding or braking is not driving.
+    if (!running && cmd.mode == can::CommandMode::kEffort &&
+        (p.qd.cwiseAbs() - last_qd_.cwiseAbs()).maxCoeff() > 1e-3) {
       ++r.driven_while_not_running;
     }
   }
@@ -335,6 +349,7 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
 
 template <int N>
 int SimRun<N>::run(const volatile bool* stop) {
+  last_qd_ = plant_.sample().qd;
   const auto wall_start = std::chrono::steady_clock::now();
   const std::uint64_t periods = static_cast<std::uint64_t>(std::llround(duration_s_ / dt_s_));
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -360,6 +375,7 @@ int SimRun<N>::run(const volatile bool* stop) {
     const can::JointCommands<double, N> cmd = boom_.command(now_us);
     log_row(t_s, cmd);
     observe(t_s, cmd);
+    last_qd_ = plant_.sample().qd;
     ++periods_;
     if (k == periods) break;  // the last row is the state at the end
     Vec effort;

@@ -198,6 +198,9 @@ TEST(ConfigErrors, ControlLawMustBeOneOfTheThree) {
                       "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"pid\"");
   const std::string text2 = edited("law = \"pd-gravity\"", "law = 2");
   expect_config_error("law_type", text2, line_of(text2, "law = 2"), "control.law", "expected a string, got an integer");
+  const std::string text3 = edited("compensate_truck_lean = true", "compensate_truck_lean = 1");
+  expect_config_error("lean_type", text3, line_of(text3, "compensate_truck_lean = 1"), "control.compensate_truck_lean",
+                      "expected true or false, got an integer");
 }
 
 TEST(ConfigErrors, EffortLimitsAndEstimatorPerJoint) {

@@ -57,6 +57,7 @@ struct RigN {
     truck::TruckField f;
     EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
     ecfg = config::executive_config_from(cfg, boom, kDt);
+    ecfg.compensate_truck_lean = false;  // the rig's plant sits on a rigid base: no lean
     EXPECT_EQ(node.configure(boom, truck, ecfg, addr, now_us), ecu::ExecutiveConfigError::kOk);
     boom_side.configure(addr, can::RxConfig{}, now_us);
     plant.model = &boom;
@@ -171,8 +172,10 @@ TEST(EcuNode, TelemetryRatesFollowAbsoluteTime) {
   EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kCgWrench)], 2U * 200U);
   EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kStability)], 200U);
   EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kEnvelopeStatus)], 200U);
-  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kEcuHeartbeat)], 20U);
-  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kControllerStatus)], 20U);
+  // 10 Hz, plus one at the change of state INIT -> RUN.
+  EXPECT_EQ(rig.node.output().fault.state, control::SystemState::kRun);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kEcuHeartbeat)], 21U);
+  EXPECT_EQ(rig.kind_frames[static_cast<int>(can::MessageKind::kControllerStatus)], 21U);
   // A 35 ms gap in the loop: the telemetry resumes on the next tick, no burst.
   rig.now_us += 35000;
   const std::uint64_t wheels = rig.kind_frames[static_cast<int>(can::MessageKind::kWheelLoads)];
@@ -216,7 +219,8 @@ TEST(EcuNode, SensorSilenceHoldsThenFaultsInTheConfiguredTicks) {
   const std::uint64_t to_hold = rig.ticks_while(control::SystemState::kRun, 10000);
   EXPECT_EQ(rig.state(), control::SystemState::kHold);
   EXPECT_EQ(to_hold, fc.stale_after_ticks);
-  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kEffort);  // holding with gravity compensation
+  // HOLD never servos on extrapolated state: the load-holding valves hold the boom.
+  EXPECT_EQ(rig.actuator_mode, can::CommandMode::kHold);
   const VecN<double, 5> held = rig.plant.q;
   const std::uint64_t to_fault = rig.ticks_while(control::SystemState::kHold, 100000);
   EXPECT_EQ(rig.state(), control::SystemState::kFault);

@@ -39,6 +39,7 @@ struct Rig {
     EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
     ecfg = ecu::executive_config_for(boom, cfg.control.kp, cfg.control.kd);
     ecfg.controller = kind;
+    ecfg.compensate_truck_lean = false;  // the rig's plant sits on a rigid base: no lean
     // The paper's Kd on the default light joints (extension 299 kg, bucket about
     // 150 kg m^2 with its payload) puts a closed-loop pole near Kd / inertia ~ 100-300 1/s,
     // which a 1 kHz loop on an estimated velocity turns into a limit cycle. These rigs
@@ -159,7 +160,8 @@ TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
   }
   EXPECT_EQ(rig.out.fault.state, control::SystemState::kHold);
   EXPECT_LE(ticks, static_cast<int>(fc.stale_after_ticks) + 1);
-  EXPECT_EQ(rig.out.mode, can::CommandMode::kEffort);  // holding with gravity compensation
+  // HOLD never servos on extrapolated state: the load-holding valves hold the boom.
+  EXPECT_EQ(rig.out.mode, can::CommandMode::kHold);
   const VecN<double, 5> held = rig.plant.q;
   ticks = 0;
   while (rig.out.fault.state == control::SystemState::kHold && ticks < 10000) {

@@ -243,6 +243,12 @@ TEST(BoomNodeWithEcu, EcuStallAndBusDownTimeTheBoomOutToHold) {
       EXPECT_EQ(w.applied.mode, CommandMode::kHold);
       EXPECT_EQ(w.node.counters().command_wrong_sequence, 3U);
       w.period();
+      // The ECU went to HOLD behind the dead bus (valves: kHold) and needs
+      // recover_valid_ticks fresh samples back in RUN before it drives again.
+      for (std::uint32_t k = 0; k < w.ecfg.fault.recover_valid_ticks && w.applied.mode != CommandMode::kEffort; ++k) {
+        EXPECT_EQ(w.applied.mode, CommandMode::kHold) << "HOLD holds on the valves";
+        w.period();
+      }
     }
     // A stalled ECU resumes its sequence where it stopped: taken at once.
     EXPECT_EQ(w.applied.mode, CommandMode::kEffort) << sim::to_string(kind);

@@ -150,9 +150,11 @@ TEST(EcuTick, CommandsEveryTickAndPublishesTheStaticWrenchWithoutAllocating) {
   EXPECT_EQ(tick.degraded, 0U);
   EXPECT_EQ(rig->tick->counters().frames_received, 3U * 100'000U);
   EXPECT_EQ(rig->tick->counters().send_errors, 0U);
-  // 100 Hz wrench and 10 Hz heartbeat over 100 s (the first of each on tick 0).
+  // 100 Hz wrench and 10 Hz heartbeat over 100 s (the first of each on tick 0); the
+  // heartbeat and status also go out on each change of state (INIT on the first
+  // tick, then RUN): two more.
   EXPECT_NEAR(static_cast<double>(tick.wrenches), 10'000.0, 1.0);
-  EXPECT_NEAR(static_cast<double>(tick.heartbeats), 1'000.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(tick.heartbeats), 1'002.0, 1.0);
   // Statics: at rest the boom presses its whole weight down on the truck, and with
   // gravity along -z nothing sideways. 2 N per bit on the wire.
   const auto& w = rig->monitor_rx.cg_wrench().value();
@@ -164,7 +166,7 @@ TEST(EcuTick, CommandsEveryTickAndPublishesTheStaticWrenchWithoutAllocating) {
   EXPECT_EQ(rig->monitor_rx.ecu_heartbeat().value().state, can::NodeState::kOperational);
   EXPECT_EQ(rig->monitor_rx.controller_status().value().mode, can::ControllerMode::kActive);
   EXPECT_EQ(rig->monitor_rx.controller_status().value().fault_code, 0U);
-  EXPECT_NEAR(static_cast<double>(tick.statuses), 1'000.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(tick.statuses), 1'002.0, 1.0);
   EXPECT_EQ(tick.commands, 100'000U);
   EXPECT_EQ(rig->monitor_rx.joint_commands().value().mode, can::CommandMode::kEffort);
   // Holding still under gravity compensation: the lower boom carries the boom's moment.

@@ -183,6 +183,9 @@ TEST(SimFaults, LongSensorSilenceLatchesFaultAndTheBoomStops) {
   const SimResult r = sim("--scenario '" + file + "' --no-plots");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "fault");
+  EXPECT_EQ(json_string(r.summary, "reaction"), "hold->fault");
+  // HOLD lasts hold_max_ticks (500 at 1 kHz) before the latch.
+  EXPECT_LE(json_number(r.summary, "detected_after_ms"), 50);
   EXPECT_TRUE(std::isnan(json_number(r.summary, "recovered_at_s")));  // latched: needs a reset
   EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
 }

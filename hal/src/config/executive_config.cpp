@@ -11,6 +11,7 @@ ecu::ExecutiveConfig<double, N> executive_config_from(const MachineConfig<N>& ma
   e.dt_s = dt_s;
   e.controller = c.law;
   e.computed_torque = control::ComputedTorqueGains<double, N>::critically_damped(c.ct_natural_frequency);
+  e.compensate_truck_lean = c.compensate_truck_lean;
   for (int i = 0; i < N; ++i) {
     const auto k = static_cast<std::size_t>(i);
     e.effort_max[i] = c.effort_max[k];

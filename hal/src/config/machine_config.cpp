@@ -159,6 +159,14 @@ class Reader {
     return true;
   }
 
+  bool boolean(const toml::table& t, std::string_view key, const std::string& table_path, bool& out) {
+    const toml::node* n = t.get(key);
+    if (n == nullptr) return true;  // optional: `out` keeps its default
+    if (!n->is_boolean()) return fail(line_of(*n), join(table_path, key), "expected true or false, got " + type_name(*n));
+    out = n->as_boolean()->get();
+    return true;
+  }
+
   static std::string join(const std::string& a, std::string_view b) {
     return a.empty() ? std::string(b) : a + "." + std::string(b);
   }
@@ -467,10 +475,11 @@ bool read_control(Reader& r, const toml::table& root, MachineConfig<N>& cfg) {
   const toml::table* t = r.table(root, 1, "", "control", true);
   if (t == nullptr) return false;
   const int line = line_of(*t);
-  if (!r.only_keys(*t, "control", {"law", "kp", "kd", "effort_max", "ct_natural_frequency", "estimator",
-                                   "reference", "envelope", "fault"})) {
+  if (!r.only_keys(*t, "control", {"law", "kp", "kd", "effort_max", "ct_natural_frequency",
+                                   "compensate_truck_lean", "estimator", "reference", "envelope", "fault"})) {
     return false;
   }
+  if (!r.boolean(*t, "compensate_truck_lean", "control", control.compensate_truck_lean)) return false;
   if (const toml::node* law = t->get("law")) {
     std::string name;
     if (!r.string(*t, line, "control", "law", name)) return false;

@@ -11,7 +11,7 @@
 //   sent       JointCommands                    every tick (mode, effort)
 //              WheelLoads, CgWrench, Stability,
 //              EnvelopeStatus                   100 Hz
-//              EcuHeartbeat, ControllerStatus   10 Hz
+//              EcuHeartbeat, ControllerStatus   10 Hz and on every change of state
 // Telemetry rates run on absolute time (now_us): a due message goes out on the first
 // tick at or after its time, the next is due one period later (no burst after a gap).
 // No heap; the per-tick work is fixed apart from the rate-divided telemetry.
@@ -178,7 +178,10 @@ class EcuNode {
     send(commands_tx_, commands_, tx);
 
     if (due(now_us, next_telemetry_us_, kEcuTelemetryPeriodUs)) send_telemetry(tx);
-    if (due(now_us, next_status_us_, kEcuStatusPeriodUs)) send_status(now_us, tx);
+    // Heartbeat and status at 10 Hz, and at once on every change of state, so a
+    // listener times the ECU's reactions to the tick, not to the 100 ms slot.
+    const bool status_due = due(now_us, next_status_us_, kEcuStatusPeriodUs);
+    if (status_due || out_.fault.entered) send_status(now_us, tx);
   }
 
   const TickInput<S, N>& input() const { return in_; }

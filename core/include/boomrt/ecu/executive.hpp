@@ -74,6 +74,10 @@ struct ExecutiveConfig {
   control::FaultConfig fault{};
   truck::StabilityThresholds<S> stability{};
   S envelope_lookahead_s = S(0.5);  // how far ahead the operator's motion is predicted
+  // Gravity compensation along the truck's attitude including the lean of the sprung
+  // body that the ride model estimates; false when the truck does not lean (a rigid
+  // base, outriggers down). The envelope always counts the lean (the safe side).
+  bool compensate_truck_lean = true;
 };
 
 // A configuration for `boom` with the given PD gains: reference limits from the
@@ -158,7 +162,7 @@ struct TickOutput {
   Wrench<S> cg_wrench{};
   truck::WheelLoads<S> wheel_loads{};
   truck::Stability<S> stability{};
-  S margin = S(0);                // centre-of-pressure margin in the wheel polygon now [m]
+  S margin = S(0);                // centre-of-pressure margin in the wheel polygon, boom held at its pose [m]
   S margin_predicted = S(0);      // the same at the operator's predicted pose [m]
   ExecutiveCounters counters{};
 };
@@ -202,7 +206,6 @@ class Executive {
     reference_.reset(VecN<S, N>::Zero());
     truck_data_ = truck::TruckData<S>{};
     seed_truck_ = true;
-    hold_q_.setZero();
     pending_fault_ = control::FaultCause::kNone;
   }
 
@@ -230,7 +233,6 @@ class Executive {
     if (out.fault.entered) {
       // Every (re)entry starts the reference from where the boom is: no jump.
       reference_.reset(x.q);
-      hold_q_ = x.q;
     }
 
     // 3. New set point (only while running; refused ones are counted).
@@ -262,13 +264,28 @@ class Executive {
     out.wheel_loads = truck_data_.loads;
     out.stability = truck::evaluate_stability(truck, truck_data_.loads, out.cg_wrench, g_truck, config_.stability);
 
-    // 6. Envelope: the centre-of-pressure margin [m] now and at the pose the
-    //    operator's motion reaches after the lookahead; slows or refuses
-    //    margin-reducing motion.
+    // 6. Envelope, a load-moment limiter on the centre-of-pressure margin [m]: the
+    //    margin of the boom held at its measured pose, and at the pose the operator's
+    //    motion reaches after the lookahead; slows or refuses margin-reducing motion.
+    //    Held (static) margins, because the estimator's accelerations carry the
+    //    encoders' quantisation noise, which would make the margin jump by decimetres.
+    //    The predicted margin is the measured one plus the static change the reference
+    //    plans (reference now -> predicted), so the boom's lag behind the reference
+    //    cannot flip the verdict from tick to tick.
+    //    Gravity along the truck's attitude, the slope plus the lean of the sprung body
+    //    that the ride model estimates: leaning towards the boom moves the centre of
+    //    pressure outwards (by ~0.07 m at full reach with a heavy platform).
+    const S lean_roll = in.slope_roll_rad + truck_data_.state.roll_rad;
+    const S lean_pitch = in.slope_pitch_rad + truck_data_.state.pitch_rad;
+    const Vec3<S> g_leaning = truck::gravity_in_truck(truck.gravity_mps2, lean_roll, lean_pitch);
     const VecN<S, N> q_pred = reference_.current().q + config_.envelope_lookahead_s * reference_.path_qd();
-    const Wrench<S> pred_wrench = truck::held_boom_cg_wrench(boom, data_, q_pred, g_truck);
-    out.margin = truck::applied_cop_margin(truck, out.cg_wrench, g_truck);
-    out.margin_predicted = truck::applied_cop_margin(truck, pred_wrench, g_truck);
+    const S margin_ref_now = truck::applied_cop_margin(
+        truck, truck::held_boom_cg_wrench(boom, data_, reference_.current().q, g_leaning), g_leaning);
+    const S margin_ref_pred =
+        truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, q_pred, g_leaning), g_leaning);
+    out.margin =
+        truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, x.q, g_leaning), g_leaning);
+    out.margin_predicted = out.margin + (margin_ref_pred - margin_ref_now);
     out.envelope = envelope_.limit(reference_.path_qd(), out.margin, out.margin_predicted);
     if (out.envelope.velocity_scale < S(1)) ++counters_.envelope_limited_ticks;
     if (out.envelope.reason == control::EnvelopeReason::kMarginInvalid && run) {
@@ -280,16 +297,29 @@ class Executive {
 
     // 8. Control law for the state. Gravity torques are computed every tick so the
     //    cost does not depend on the state.
-    const VecN<S, N> g = gravity_torques(boom, data_, x.q, base.gravity_mps2);
+    //    Gravity is taken along the truck's attitude: the slope plus the lean of the
+    //    sprung body under the boom that the ride model estimates (at full reach the
+    //    truck leans ~0.04 rad, which tilts the turntable's axis enough to leave a
+    //    visible error if the compensation assumed the slope alone).
+    BaseMotion<S> control_base = base;
+    const S lean_gain = config_.compensate_truck_lean ? S(1) : S(0);
+    control_base.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, in.slope_roll_rad + lean_gain * truck_data_.state.roll_rad,
+                                                  in.slope_pitch_rad + lean_gain * truck_data_.state.pitch_rad,
+                                                  boom.mount_yaw_rad);
+    const VecN<S, N> g = gravity_torques(boom, data_, x.q, control_base.gravity_mps2);
     VecN<S, N> effort = VecN<S, N>::Zero();
     switch (out.fault.actuation) {
       case control::Actuation::kTrack:
-        effort = track_effort(out.reference, x, g, base);
+        effort = track_effort(out.reference, x, g, control_base);
         out.mode = can::CommandMode::kEffort;
         break;
       case control::Actuation::kHoldPosition:
-        effort = control::pd_gravity_effort(config_.pd, hold_q_, VecN<S, N>(VecN<S, N>::Zero()), x.q, x.qd, g);
-        out.mode = can::CommandMode::kEffort;
+        // Input stale: no servoing on a state the estimator can only extrapolate (it
+        // would drive the boom by stale data). The load-holding valves hold the last
+        // position (mode kHold); the gravity-compensation effort at that pose rides
+        // along for actuators that hold by effort.
+        effort = g;
+        out.mode = can::CommandMode::kHold;
         break;
       case control::Actuation::kSafe:
         // Load-holding valves lock the joints; efforts are ignored by the actuators.
@@ -337,7 +367,6 @@ class Executive {
   control::FaultMonitor fault_{};
   control::EffortCounters effort_counters_{};
   truck::TruckData<S> truck_data_{};
-  VecN<S, N> hold_q_ = VecN<S, N>::Zero();
   std::uint32_t last_set_point_seq_ = 0;
   control::FaultCause pending_fault_ = control::FaultCause::kNone;
   bool seed_truck_ = true;

@@ -30,6 +30,7 @@ struct ControlSection {
   std::array<double, N> kd{};
   std::array<double, N> effort_max = filled<N>(2.0e5);  // [N m] or [N]
   double ct_natural_frequency = 6.0;         // computed torque: error dynamics wn [rad/s], zeta = 1
+  bool compensate_truck_lean = true;         // gravity compensation along slope + estimated lean
   // [control.estimator]
   std::array<double, N> estimator_bandwidth = filled<N>(20.0);  // [Hz]
   std::array<double, N> estimator_max_step = filled<N>(0.05);   // largest plausible innovation
