@@ -265,27 +265,23 @@ class Executive {
     out.stability = truck::evaluate_stability(truck, truck_data_.loads, out.cg_wrench, g_truck, config_.stability);
 
     // 6. Envelope, a load-moment limiter on the centre-of-pressure margin [m]: the
-    //    margin of the boom held at its measured pose, and at the pose the operator's
-    //    motion reaches after the lookahead; slows or refuses margin-reducing motion.
-    //    Held (static) margins, because the estimator's accelerations carry the
-    //    encoders' quantisation noise, which would make the margin jump by decimetres.
-    //    The predicted margin is the measured one plus the static change the reference
-    //    plans (reference now -> predicted), so the boom's lag behind the reference
-    //    cannot flip the verdict from tick to tick.
+    //    margin of the boom held at its measured pose, and held where the operator's
+    //    motion takes it after the lookahead (measured pose + lookahead x the
+    //    reference's path velocity); slows or refuses margin-reducing motion. Held
+    //    (static) margins on both sides: the estimator's accelerations carry the
+    //    encoders' quantisation noise, which would make a dynamic margin jump by
+    //    decimetres and flip the verdict from tick to tick.
     //    Gravity along the truck's attitude, the slope plus the lean of the sprung body
     //    that the ride model estimates: leaning towards the boom moves the centre of
     //    pressure outwards (by ~0.07 m at full reach with a heavy platform).
     const S lean_roll = in.slope_roll_rad + truck_data_.state.roll_rad;
     const S lean_pitch = in.slope_pitch_rad + truck_data_.state.pitch_rad;
     const Vec3<S> g_leaning = truck::gravity_in_truck(truck.gravity_mps2, lean_roll, lean_pitch);
-    const VecN<S, N> q_pred = reference_.current().q + config_.envelope_lookahead_s * reference_.path_qd();
-    const S margin_ref_now = truck::applied_cop_margin(
-        truck, truck::held_boom_cg_wrench(boom, data_, reference_.current().q, g_leaning), g_leaning);
-    const S margin_ref_pred =
-        truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, q_pred, g_leaning), g_leaning);
+    const VecN<S, N> q_pred = x.q + config_.envelope_lookahead_s * reference_.path_qd();
     out.margin =
         truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, x.q, g_leaning), g_leaning);
-    out.margin_predicted = out.margin + (margin_ref_pred - margin_ref_now);
+    out.margin_predicted =
+        truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, q_pred, g_leaning), g_leaning);
     out.envelope = envelope_.limit(reference_.path_qd(), out.margin, out.margin_predicted);
     if (out.envelope.velocity_scale < S(1)) ++counters_.envelope_limited_ticks;
     if (out.envelope.reason == control::EnvelopeReason::kMarginInvalid && run) {
