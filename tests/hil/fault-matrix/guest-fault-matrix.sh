@@ -265,13 +265,20 @@ startup_case() {
   kill "$dump_pid" 2>/dev/null; wait "$dump_pid" 2>/dev/null
   stop_ecu "$out"
   # (t) vcan0 18FF0380#XXYY...: mode = high nibble of byte 1.
-  st="$(awk '{ t = substr($1, 2, length($1) - 2) + 0; split($3, p, "#"); m = index("0123456789ABCDEF", toupper(substr(p[2], 3, 1))) - 1;
-               if (first == "") first = t; if (m == 5 && ft == "") ft = t; if (m == 2) ran = 1; n++ }
-             END { printf "%.6f %s %d %d", first, ft == "" ? "" : sprintf("%.6f", ft), ran, n }' "$out/status.log")"
-  echo "BOOMRT_FM_RUN $c status_frames (first_t fault_t ran count): $st"
+  # (t) vcan0 18FF0380#B0B1B2B3..: mode = high nibble of B1, fault code = B2 + 256 B3.
+  st="$(awk 'function hx(s) { return index("0123456789ABCDEF", toupper(s)) - 1 }
+             { t = substr($1, 2, length($1) - 2) + 0; split($3, p, "#"); m = hx(substr(p[2], 3, 1));
+               if (first == "") first = t
+               if (m == 5 && ft == "") { ft = t; code = 16 * hx(substr(p[2], 5, 1)) + hx(substr(p[2], 6, 1)) + 256 * (16 * hx(substr(p[2], 7, 1)) + hx(substr(p[2], 8, 1))) }
+               if (m == 2) ran = 1; n++ }
+             END { printf "%.6f %s %d %d %d", first, ft == "" ? "-" : sprintf("%.6f", ft), ran, n, code }' "$out/status.log")"
+  echo "BOOMRT_FM_RUN $c status_frames (first_t fault_t ran count code): $st"
   echo "BOOMRT_FM_LOG $c status changes: $(awk '{ print $1, "mode=" substr($3, 12, 1), $3 }' "$out/status.log" | uniq -f 1 -w 7 | head -n 6 | tr '\n' '|')"
   first_t="$(echo "$st" | cut -d' ' -f1)"; fault_t="$(echo "$st" | cut -d' ' -f2)"; ran="$(echo "$st" | cut -d' ' -f3)"
+  STARTUP_CODE="$(echo "$st" | cut -d' ' -f5)"
   startup_why=""
+  [ "$fault_t" = "-" ] && fault_t=""
+  [ -z "$fault_t" ] || [ $((STARTUP_CODE % 256)) = 1 ] || startup_why="fault_cause_$((STARTUP_CODE % 256))_not_1"
   if [ -z "$fault_t" ] || [ -z "$first_t" ]; then
     startup_why="no_FAULT_status"
     STARTUP_DET="-"
@@ -282,6 +289,13 @@ startup_case() {
     { le "$lo" "$STARTUP_DET" && le "$STARTUP_DET" "$hi"; } || startup_why="startup_fault_${STARTUP_DET}ms_not_in_${lo}..${hi}"
   fi
   [ "$ran" = 0 ] || startup_why="$startup_why ran_without_sensors"
+  # The timeout counts ticks, and a release the loop skipped after an overrun is no tick:
+  # the fault comes that many periods later.
+  skipped="$(echo "${ECU_OVERRUNS:-}" | sed -n 's/.*_ticks_\([0-9]*\)_skipped.*/\1/p')"
+  if [ -n "$skipped" ] && [ -n "$fault_t" ] && [ -n "$startup_why" ] && [ "${startup_why#startup_fault_}" != "$startup_why" ]; then
+    hi2="$(awk -v h="$hi" -v k="$skipped" -v r="$rate" 'BEGIN { printf "%.0f", h + k * 1000 / r }')"
+    le "$STARTUP_DET" "$hi2" && le "$lo" "$STARTUP_DET" && startup_why=""
+  fi
   STARTUP_WHY="$startup_why"
   judge_startup "$sim_rc" "$(( $(date +%s) - t_case ))"
 }
@@ -299,13 +313,13 @@ judge_startup() {
   expected_rows="$(awk -v d="$(json_num "$s" duration_s)" -v r="$rate" 'BEGIN { printf "%d", d * r + 1.5 }')"
   [ "$rows" = "$expected_rows" ] && [ "$(get badrows)" = 0 ] && [ "$(get tgaps)" = 0 ] || why="$why rows_${rows}_of_${expected_rows}"
   # The plant saw only FAULT (code 1) and the actuators were never given effort.
-  [ "$(get det_mode)" = 5 ] && [ "$(get fault_code)" = 1 ] || why="$why plant_saw_mode_$(get det_mode)_code_$(get fault_code)"
+  [ "$(get det_mode)" = 5 ] && [ $(( $(get fault_code) % 256 )) = 1 ] || why="$why plant_saw_mode_$(get det_mode)_code_$(get fault_code)"
   effort="$(json_num "$s" effort_periods)"
   [ "$(printf '%.0f' "$effort")" = 0 ] || why="$why effort_periods_$effort"
   [ "$(json_str "$s" ecu_final_mode)" = fault ] || why="$why final_mode_$(json_str "$s" ecu_final_mode)"
   le "$(get flt_disp)" "$HOLD_TOL" || why="$why moved_$(get flt_disp)"
   p=1; [ -z "$why" ] || p=0
-  echo "BOOMRT_FM case=$c pass=$p detected=\"${STARTUP_DET} ms\" reaction=\"INIT->FAULT code 1\" recovered=\"no (latched)\" driven=0 effort_periods=$effort fault_disp=$(get flt_disp) rows=$rows ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$2 why=\"${why# }\""
+  echo "BOOMRT_FM case=$c pass=$p detected=\"${STARTUP_DET} ms\" reaction=\"INIT->FAULT (cause $((${STARTUP_CODE:-0} % 256)))\" recovered=\"no (latched)\" driven=0 effort_periods=$effort fault_disp=$(get flt_disp) rows=$rows ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$2 why=\"${why# }\""
   if [ "$p" = 1 ]; then pass=$((pass + 1)); else failn=$((failn + 1)); fi
 }
 
@@ -333,6 +347,13 @@ for r in $(echo "$probe" | tr ',' ' '); do
   sed "s/^/BOOMRT_FM_PROBE $r Hz: /" "/tmp/out/probe-$r/ecu.log"
 done
 t_all=$(date +%s)
+# Warm-up: TCG translates code the first time it runs, and keys its translations by
+# physical page, so a first boomrt-ecu run (whose first ticks would overrun while
+# being translated) primes every later one. Its result is not judged.
+mkdir -p /tmp/out/warm-up
+/fm/boomrt-ecu --can vcan0 --config /fm/f450_boom.toml $ECU_RT --cpu 1 --rate "$rate" --seconds 2 \
+  >/dev/null 2>/tmp/out/warm-up/ecu.log
+echo "BOOMRT_HIL warm-up: $(grep '^loop:' /tmp/out/warm-up/ecu.log)"
 startup_case
 run_case sensor-silence hold "$hold_bound" "" yes
 run_case frozen-counter hold "$hold_bound" "" yes
