@@ -118,7 +118,7 @@ results_md="$build/fault-matrix/RESULTS.md"
   echo "(config/f450_boom.toml with kp and kd x ${gain_scale} and overrun_window_ticks = ${window}, 1 s)."
   echo "VM ${vm_s} s, whole run ${total_s} s. Result: ${result:-none}."
   echo
-  echo "Detection: the first ControllerStatus (10 Hz) the plant saw with the ECU not running after the fault"
+  echo "Detection: the first ControllerStatus (10 Hz, and on every change of state) the plant saw with the ECU not running after the fault"
   echo "started; bounds: the fault state machine's ticks from the machine file's [control.fault] and"
   echo "[control.estimator] max_rejects, plus the 100 ms status period, plus a ${margin} ms margin for TCG jitter."
   echo "Driven periods: the plant's driven_while_not_running_periods (effort applied, a joint faster than"
