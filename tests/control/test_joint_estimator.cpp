@@ -277,3 +277,40 @@ TEST(JointEstimator, FloatFiveJoints) {
 }
 
 }  // namespace
+
+// After a gap in the samples (the boom held on its valves meanwhile) the estimator
+// starts again from the next sample instead of gating it against a state it could
+// only extrapolate; a jump while samples keep arriving is still refused.
+TEST(JointEstimatorReacquire, ResumesFromTheFirstSampleAfterAGapButStillRefusesJumps) {
+  boomrt::control::JointEstimator<double, 1> est;
+  boomrt::control::EstimatorConfig<double, 1> cfg;
+  cfg.max_step[0] = 0.01;
+  ASSERT_EQ(est.configure(cfg), boomrt::control::EstimatorConfigError::kOk);
+  const double dt = 0.001;
+  boomrt::VecN<double, 1> q;
+  // Moving at 0.5 rad/s until t = 1 s ...
+  for (int k = 0; k <= 1000; ++k) {
+    q[0] = 0.5 * k * dt;
+    est.step(q, 1U, dt);
+  }
+  EXPECT_NEAR(est.state().qd[0], 0.5, 1e-3);
+  // ... then 200 ms without samples while the boom stands at 0.5 rad: the
+  // extrapolation runs 0.1 rad past it, ten times max_step.
+  for (int k = 0; k < 200; ++k) est.step(q, 0U, dt);
+  EXPECT_GT(std::fabs(est.state().q[0] - 0.5), 10 * cfg.max_step[0]);
+  const auto rep = est.step(q, 1U, dt);
+  EXPECT_EQ(rep.rejected, 0U);
+  EXPECT_EQ(rep.status, boomrt::control::EstimatorStatus::kOk);
+  EXPECT_DOUBLE_EQ(est.state().q[0], 0.5);
+  EXPECT_DOUBLE_EQ(est.state().qd[0], 0.0);
+  EXPECT_EQ(est.counters().reacquired, 1U);
+  // With samples flowing again, a jump of 5 max_steps is refused.
+  for (int k = 0; k < 10; ++k) est.step(q, 1U, dt);
+  boomrt::VecN<double, 1> jumped(0.5 + 5 * cfg.max_step[0]);
+  const auto rep2 = est.step(jumped, 1U, dt);
+  EXPECT_EQ(rep2.rejected, 1U);
+  EXPECT_EQ(est.counters().reacquired, 1U);
+  boomrt::control::EstimatorConfig<double, 1> bad = cfg;
+  bad.reacquire_after_missed = 0;
+  EXPECT_EQ(est.configure(bad), boomrt::control::EstimatorConfigError::kReacquireZero);
+}

@@ -28,6 +28,11 @@
 // innovation |r| exceeds max_step is rejected (counted) and the joint predicted only;
 // max_consecutive_rejects rejections in a row mark the joint lost (the fault state
 // machine's business). A joint starts at its first accepted sample with qd = qdd = 0.
+// A joint that had no sample for reacquire_after_missed ticks in a row starts again
+// from its next finite sample the same way (counted as reacquired): after a gap the
+// extrapolated state is no reference to gate the sample against -- the boom was held
+// on its valves meanwhile -- and gating would reject every sample and lose the joint.
+// A jump while samples keep arriving is still refused.
 #include <cmath>
 #include <cstdint>
 
@@ -41,6 +46,7 @@ struct EstimatorConfig {
   VecN<S, N> bandwidth_hz = VecN<S, N>::Constant(S(20));  // pole frequency w0 / 2 pi
   VecN<S, N> max_step = VecN<S, N>::Constant(S(0.05));    // largest plausible innovation [rad] or [m]
   std::uint32_t max_consecutive_rejects = 50;
+  std::uint32_t reacquire_after_missed = 5;  // ticks without a sample before the next one re-seeds
 };
 
 enum class EstimatorConfigError : unsigned char {
@@ -48,6 +54,7 @@ enum class EstimatorConfigError : unsigned char {
   kBandwidthNotPositive,   // or not finite
   kMaxStepNotPositive,     // or not finite
   kMaxRejectsZero,
+  kReacquireZero,
 };
 
 // Worst condition of the tick, in increasing order of severity.
@@ -80,6 +87,7 @@ struct EstimatorCounters {
   std::uint32_t samples_missed = 0;
   std::uint32_t rejected_jump = 0;
   std::uint32_t rejected_non_finite = 0;
+  std::uint32_t reacquired = 0;  // joints re-seeded from a sample after a gap
   std::uint32_t bad_dt = 0;
 };
 
@@ -113,6 +121,7 @@ EstimatorConfigError validate(const EstimatorConfig<S, N>& c) {
     }
   }
   if (c.max_consecutive_rejects == 0) return EstimatorConfigError::kMaxRejectsZero;
+  if (c.reacquire_after_missed == 0) return EstimatorConfigError::kReacquireZero;
   return EstimatorConfigError::kOk;
 }
 
@@ -122,6 +131,7 @@ inline const char* to_string(EstimatorConfigError e) {
     case EstimatorConfigError::kBandwidthNotPositive: return "estimator bandwidth_hz must be finite and > 0";
     case EstimatorConfigError::kMaxStepNotPositive: return "estimator max_step must be finite and > 0";
     case EstimatorConfigError::kMaxRejectsZero: return "estimator max_consecutive_rejects must be >= 1";
+    case EstimatorConfigError::kReacquireZero: return "estimator reacquire_after_missed must be >= 1";
   }
   return "unknown estimator config error";
 }
@@ -156,7 +166,10 @@ class JointEstimator {
     state_ = JointState<S, N>{};
     initialized_ = 0;
     lost_ = 0;
-    for (int i = 0; i < N; ++i) consecutive_rejects_[static_cast<unsigned>(i)] = 0;
+    for (int i = 0; i < N; ++i) {
+      consecutive_rejects_[static_cast<unsigned>(i)] = 0;
+      consecutive_missed_[static_cast<unsigned>(i)] = 0;
+    }
   }
 
   // One tick. q_meas[i] is used only where `fresh` has bit i set. Constant cost:
@@ -201,8 +214,12 @@ class JointEstimator {
       // counters move by 0 or 1.
       const bool finite = is_finite(y);
       const S r = finite ? y - q_pred : S(0);
-      const bool jump = std::fabs(r) > config_.max_step[i];
+      const std::uint32_t missed = consecutive_missed_[u];
+      const bool reacquire = has_sample && finite && missed >= config_.reacquire_after_missed;
+      consecutive_missed_[u] = has_sample ? 0U : missed + static_cast<std::uint32_t>(missed < config_.reacquire_after_missed);
+      const bool jump = std::fabs(r) > config_.max_step[i] && !reacquire;
       const bool accept = has_sample && finite && !jump;
+      counters_.reacquired += static_cast<std::uint32_t>(reacquire);
       const bool refused = has_sample && !accept;
       counters_.rejected_non_finite += static_cast<std::uint32_t>(has_sample && !finite);
       counters_.rejected_jump += static_cast<std::uint32_t>(has_sample && finite && jump);
@@ -216,9 +233,9 @@ class JointEstimator {
       lost_ = lost_now ? (lost_ | bit) : (lost_ & ~bit);
       const AbgGains<S>& g = gains_[u];
       const S rr = accept ? r : S(0);
-      state_.q[i] = q_pred + g.alpha * rr;
-      state_.qd[i] = qd_pred + beta_over_T_[u] * rr;
-      state_.qdd[i] = qdd_pred + two_gamma_over_T2_[u] * rr;
+      state_.q[i] = reacquire ? y : q_pred + g.alpha * rr;
+      state_.qd[i] = reacquire ? S(0) : qd_pred + beta_over_T_[u] * rr;
+      state_.qdd[i] = reacquire ? S(0) : qdd_pred + two_gamma_over_T2_[u] * rr;
     }
     rep.lost = lost_;
     if (lost_ != 0U) {
@@ -259,6 +276,7 @@ class JointEstimator {
   S beta_over_T_[N]{};
   S two_gamma_over_T2_[N]{};
   std::uint32_t consecutive_rejects_[N]{};
+  std::uint32_t consecutive_missed_[N]{};
   S dt_cached_s_ = S(-1);
   JointMask initialized_ = 0;
   JointMask lost_ = 0;
