@@ -1,6 +1,8 @@
 // `boomrt dynamics` as a user runs it: both spellings of negative values, JSON at
 // full precision equal to the library's own numbers, and clear errors (exit 2) for
 // wrong lengths, non-numbers and out-of-limit joints.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -29,6 +31,17 @@ Model<double, N> load(const std::string& path) {
   return m;
 }
 
+// The JSON carries 17 significant digits, so a double goes out and comes back the
+// same. The test's own RNE and the tool's are two compilations, and aarch64 compilers
+// fuse multiply-adds differently per inlining site: the values agree to 1e-13 relative
+// there and to the bit on x86-64.
+void expect_same_double(double json, double library) {
+  EXPECT_NEAR(json, library, 1e-13 * std::fmax(1.0, std::fabs(library)));
+#if defined(__x86_64__)
+  EXPECT_EQ(json, library);
+#endif
+}
+
 TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
   const CliResult r = run_cli("dynamics --config '" + kConfig +
                               "' --q -0.2,0.5,0.3,0.6,0.4 --qd 0.1,-0.2,0.3,0.05,0.2 --qdd=0.5,-0.5,0.2,0.1,-0.3 --json");
@@ -46,7 +59,7 @@ TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
   const Wrench<double> cg = cg_wrench(m, mount);
   const std::vector<double> jtau = json_array(r.out, "tau");
   ASSERT_EQ(jtau.size(), 5u) << r.out;
-  for (int i = 0; i < 5; ++i) EXPECT_EQ(jtau[static_cast<std::size_t>(i)], tau[i]) << "tau " << i;
+  for (int i = 0; i < 5; ++i) expect_same_double(jtau[static_cast<std::size_t>(i)], tau[i]);
   const std::size_t mw = r.out.find("\"mount_wrench\"");
   const std::size_t cw = r.out.find("\"cg_wrench\"");
   ASSERT_NE(mw, std::string::npos);
@@ -58,10 +71,10 @@ TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
   ASSERT_EQ(mf.size(), 3u);
   ASSERT_EQ(cm.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(mf[i], mount.force_N[static_cast<Eigen::Index>(i)]);
-    EXPECT_EQ(mm[i], mount.moment_Nm[static_cast<Eigen::Index>(i)]);
-    EXPECT_EQ(cf[i], cg.force_N[static_cast<Eigen::Index>(i)]);
-    EXPECT_EQ(cm[i], cg.moment_Nm[static_cast<Eigen::Index>(i)]);
+    expect_same_double(mf[i], mount.force_N[static_cast<Eigen::Index>(i)]);
+    expect_same_double(mm[i], mount.moment_Nm[static_cast<Eigen::Index>(i)]);
+    expect_same_double(cf[i], cg.force_N[static_cast<Eigen::Index>(i)]);
+    expect_same_double(cm[i], cg.moment_Nm[static_cast<Eigen::Index>(i)]);
   }
 }
 
@@ -83,7 +96,7 @@ TEST(Cli, FourJointConfigUsesTheFourJointModel) {
   const VecN<double, 4> tau = rnea(m, data, q, VecN<double, 4>::Zero().eval(), VecN<double, 4>::Zero().eval());
   const std::vector<double> jtau = json_array(r.out, "tau");
   ASSERT_EQ(jtau.size(), 4u);
-  for (int i = 0; i < 4; ++i) EXPECT_EQ(jtau[static_cast<std::size_t>(i)], tau[i]);
+  for (int i = 0; i < 4; ++i) expect_same_double(jtau[static_cast<std::size_t>(i)], tau[i]);
 }
 
 TEST(Cli, TableOutputNamesJointsAndWrenches) {
