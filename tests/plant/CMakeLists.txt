@@ -3,7 +3,10 @@ set(plant_includes ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/truck
 boomrt_add_gtest(boomrt_plant_tests
   SOURCES test_plant_physics.cpp test_plant_integrators.cpp
   LIBS boomrt::plant
-  LABELS unit)
+  # slow: long integrations (Dormand-Prince at 1e-12, 30 s settling runs) take minutes
+  # under the sanitizers and qemu-user; the host ctest stage runs them (and they were run
+  # clean under ASan+UBSan when written).
+  LABELS unit slow)
 target_include_directories(boomrt_plant_tests PRIVATE ${plant_includes})
 
 # Cost per advance(): a Google Benchmark, built with -DBOOMRT_BUILD_BENCH=ON.
