@@ -298,10 +298,10 @@ class Executive {
     //    truck leans ~0.04 rad, which tilts the turntable's axis enough to leave a
     //    visible error if the compensation assumed the slope alone).
     BaseMotion<S> control_base = base;
-    const S lean_gain = config_.compensate_truck_lean ? S(1) : S(0);
-    control_base.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, in.slope_roll_rad + lean_gain * truck_data_.state.roll_rad,
-                                                  in.slope_pitch_rad + lean_gain * truck_data_.state.pitch_rad,
-                                                  boom.mount_yaw_rad);
+    // (The envelope's lean_roll/lean_pitch above; without lean, the RNE's slope gravity.)
+    control_base.gravity_mps2 = config_.compensate_truck_lean
+                                    ? gravity_in_frame0(boom.gravity_mps2, lean_roll, lean_pitch, boom.mount_yaw_rad)
+                                    : base.gravity_mps2;
     const VecN<S, N> g = gravity_torques(boom, data_, x.q, control_base.gravity_mps2);
     VecN<S, N> effort = VecN<S, N>::Zero();
     switch (out.fault.actuation) {
