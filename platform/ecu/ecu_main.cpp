@@ -126,6 +126,24 @@ hal::CanFilterList ecu_filters(const can::CanAddressing& a) {
   return list;
 }
 
+// The node's record of its state changes, oldest first, on CLOCK_MONOTONIC (the
+// loop's clock): the integrator's account of what the ECU did, including changes
+// whose status frames the bus never carried.
+void print_transitions(std::FILE* out, const ecu::Node::Transitions& log) {
+  std::fprintf(out, "  transitions: %u recorded, %zu kept, %u overwritten\n", log.recorded(), log.size(),
+               log.overwritten());
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const ecu::StateTransition& t = log.at(i);
+    std::fprintf(out, "  transition: t=%llu.%06llu s tick %u %s -> %s", static_cast<unsigned long long>(t.time_us / 1000000U),
+                 static_cast<unsigned long long>(t.time_us % 1000000U), t.tick, control::to_string(t.from),
+                 control::to_string(t.to));
+    if (t.to == control::SystemState::kFault) {
+      std::fprintf(out, " (cause %u: %s)", static_cast<unsigned>(t.cause), control::to_string(t.cause));
+    }
+    std::fputc('\n', out);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -221,5 +239,6 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "  node: %u ticks, %u frames rejected (E2E), %u set points, %u resets requested, state %s\n",
                n.ticks, n.frames_rejected, n.set_points, n.reset_requests,
                control::to_string(node->output().fault.state));
+  print_transitions(stderr, node->transitions());
   return exit == platform::LoopExit::kSleepFailed ? 1 : 0;
 }

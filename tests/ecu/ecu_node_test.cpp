@@ -42,6 +42,8 @@ struct RigN {
   std::uint64_t now_us = 1'000'000;
   std::uint64_t ticks = 0;
   bool sensors = true;
+  bool bus_up = true;  // false: no frame reaches the ECU or leaves it (link down)
+  bool resyncing = false;  // after a link-down: a receiver may see its counter jump once
   std::uint8_t position_counter = 0;
   std::uint8_t set_point_counter = 0;
   can::CommandMode actuator_mode = can::CommandMode::kDisabled;
@@ -87,14 +89,16 @@ struct RigN {
 
   // One tick: sensor frames -> ECU node -> frames -> actuators -> plant.
   void tick() {
-    if (sensors) {
+    if (sensors && bus_up) {
       for (const can::Frame& f : position_frames()) node.receive(f, now_us);
     }
     node.step(now_us, 0, tx);
-    for (std::size_t i = 0; i < tx.count; ++i) {
+    for (std::size_t i = 0; i < (bus_up ? tx.count : 0U); ++i) {
       const can::DispatchResult r = boom_side.dispatch(tx.frames[i], now_us);
       ++kind_frames[static_cast<int>(r.kind)];
-      EXPECT_EQ(r.e2e, can::E2EStatus::kOk) << can::to_string(r.kind);
+      if (!resyncing) {
+        EXPECT_EQ(r.e2e, can::E2EStatus::kOk) << can::to_string(r.kind);
+      }
     }
     if (boom_side.joint_commands().poll(now_us) == can::E2EStatus::kOk) {
       ++commands_received;
@@ -229,6 +233,64 @@ TEST(EcuNode, SensorSilenceHoldsThenFaultsInTheConfiguredTicks) {
   EXPECT_LT((rig.plant.q - held).cwiseAbs().maxCoeff(), 0.01) << "held, not driven, on estimated state";
   EXPECT_EQ(rig.actuator_mode, can::CommandMode::kHold);
   EXPECT_GT(rig.node.counters().position_timeouts, 0U);
+}
+
+TEST(EcuNode, AHoldThatTheBusNeverCarriedIsKeptInTheTransitionLog) {
+  Rig rig;
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.run_until_running();
+  for (int k = 0; k < 100; ++k) rig.tick();
+  const control::FaultConfig& fc = rig.ecfg.fault;
+  // The link goes down for 300 ticks: the ECU holds, but every status frame saying
+  // so is lost; when the link is back it recovers after recover_valid_ticks.
+  const std::uint64_t down_us = rig.now_us;
+  const std::uint64_t down_tick = rig.ticks;
+  rig.bus_up = false;
+  for (int k = 0; k < 300; ++k) rig.tick();
+  EXPECT_EQ(rig.state(), control::SystemState::kHold);
+  const std::uint64_t up_us = rig.now_us;
+  rig.bus_up = true;
+  rig.resyncing = true;
+  const std::uint64_t to_run = rig.ticks_while(control::SystemState::kHold, 1000);
+  EXPECT_EQ(rig.state(), control::SystemState::kRun);
+  EXPECT_EQ(to_run, fc.recover_valid_ticks) << "valid from the first tick back";
+  for (int k = 0; k < 200; ++k) rig.tick();
+  EXPECT_EQ(rig.boom_side.controller_status().value().mode, can::ControllerMode::kActive)
+      << "the bus only ever shows RUN";
+
+  const auto& log = rig.node.transitions();
+  ASSERT_EQ(log.size(), 3U);
+  EXPECT_EQ(log.recorded(), 3U);
+  EXPECT_EQ(log.overwritten(), 0U);
+  EXPECT_EQ(log.at(0).from, control::SystemState::kInit);
+  EXPECT_EQ(log.at(0).to, control::SystemState::kRun);
+  EXPECT_EQ(log.at(0).tick, fc.init_valid_ticks);
+  const ecu::StateTransition& hold = log.at(1);
+  EXPECT_EQ(hold.from, control::SystemState::kRun);
+  EXPECT_EQ(hold.to, control::SystemState::kHold);
+  // The last sample arrived on tick down_tick; the stale_after_ticks-th tick without
+  // one holds, at 1 ms a tick.
+  EXPECT_EQ(hold.tick, down_tick + fc.stale_after_ticks);
+  EXPECT_EQ(hold.time_us, down_us + 1000U * (fc.stale_after_ticks - 1U));
+  const ecu::StateTransition& run = log.at(2);
+  EXPECT_EQ(run.from, control::SystemState::kHold);
+  EXPECT_EQ(run.to, control::SystemState::kRun);
+  EXPECT_EQ(run.time_us, up_us + 1000U * (fc.recover_valid_ticks - 1U));
+  EXPECT_EQ(run.cause, control::FaultCause::kNone);
+}
+
+TEST(EcuNode, TransitionLogKeepsTheNewestEntriesAndCountsTheOverwritten) {
+  ecu::TransitionLog<3> log;
+  for (std::uint32_t k = 1; k <= 5; ++k) {
+    log.record({1000U * k, k, control::SystemState::kRun, control::SystemState::kHold, control::FaultCause::kNone});
+  }
+  ASSERT_EQ(log.size(), 3U);
+  EXPECT_EQ(log.recorded(), 5U);
+  EXPECT_EQ(log.overwritten(), 2U);
+  EXPECT_EQ(log.at(0).tick, 3U);  // oldest kept
+  EXPECT_EQ(log.at(1).tick, 4U);
+  EXPECT_EQ(log.at(2).tick, 5U);
+  EXPECT_EQ(log.at(2).time_us, 5000U);
 }
 
 TEST(EcuNode, CorruptAndFrozenFramesAreRejectedCountedAndNeverUsed) {

@@ -181,6 +181,48 @@ TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
   rig.run_until_running();
 }
 
+// A sensor node free-running at the loop's rate, in phase with it, delivers its
+// samples 0 and 2 to a tick; as a tick sees them: every other tick.
+TEST(Executive, SamplesEveryOtherTickReachRunOnlyWhenTheInputMayBeOneTickOld) {
+  {
+    Rig strict;  // input_max_age_ticks = 1: a sample every tick or the input is stale
+    ASSERT_EQ(strict.ecfg.fault.input_max_age_ticks, 1U);
+    for (int k = 0; k < 400; ++k) strict.tick(k % 2 == 0);
+    EXPECT_EQ(strict.out.fault.state, control::SystemState::kInit) << "never init_valid_ticks valid in a row";
+  }
+  Rig rig;
+  rig.ecfg.fault.input_max_age_ticks = 2;
+  ASSERT_EQ(rig.exec.configure(rig.boom, rig.truck, rig.ecfg), ecu::ExecutiveConfigError::kOk);
+  const control::FaultConfig& fc = rig.ecfg.fault;
+  std::uint32_t k = 0;
+  while (rig.out.fault.state == control::SystemState::kInit && k < 400) rig.tick(k++ % 2 == 0);
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kRun);
+  EXPECT_EQ(k, fc.init_valid_ticks) << "every tick valid from the first sample on";
+  for (int j = 0; j < 300; ++j) rig.tick(k++ % 2 == 0);
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kRun) << "stays running on every other sample";
+  // The sensor stops after a tick with a sample: the stale count starts one tick later.
+  if (k % 2 == 0) rig.tick(k++ % 2 == 0);
+  rig.tick(true);
+  std::uint32_t to_hold = 0;
+  while (rig.out.fault.state == control::SystemState::kRun && to_hold < 100) {
+    rig.tick(false);
+    ++to_hold;
+  }
+  EXPECT_EQ(rig.out.fault.state, control::SystemState::kHold);
+  EXPECT_EQ(to_hold, fc.stale_after_ticks + fc.input_max_age_ticks - 1U);
+}
+
+TEST(Executive, AnInputAgeBeyondTheEstimatorsMissedCountIsRefused) {
+  Rig rig;
+  ecu::ExecutiveConfig<double, 5> c = rig.ecfg;
+  c.fault.input_max_age_ticks = c.estimator.reacquire_after_missed + 1U;
+  EXPECT_EQ(rig.exec.configure(rig.boom, rig.truck, c), ecu::ExecutiveConfigError::kInputMaxAge);
+  c.fault.input_max_age_ticks = 0;
+  EXPECT_EQ(rig.exec.configure(rig.boom, rig.truck, c), ecu::ExecutiveConfigError::kFault);
+  c.fault.input_max_age_ticks = c.estimator.reacquire_after_missed;
+  EXPECT_EQ(rig.exec.configure(rig.boom, rig.truck, c), ecu::ExecutiveConfigError::kOk);
+}
+
 TEST(Executive, StartUpWithoutSensorsFaultsAfterTheTimeoutWithoutActuating) {
   Rig rig;
   const std::uint32_t timeout = rig.ecfg.fault.startup_timeout_ticks;

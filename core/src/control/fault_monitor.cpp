@@ -52,7 +52,7 @@ const char* to_string(FaultConfigError e) {
 FaultConfigError validate(const FaultConfig& c) {
   if (c.startup_timeout_ticks == 0 || c.init_valid_ticks == 0 || c.stale_after_ticks == 0 ||
       c.recover_valid_ticks == 0 || c.hold_max_ticks == 0 || c.overrun_window_ticks == 0 ||
-      c.overrun_limit == 0) {
+      c.overrun_limit == 0 || c.input_max_age_ticks == 0) {
     return FaultConfigError::kZeroTicks;
   }
   if (c.overrun_window_ticks > FaultMonitor::kMaxOverrunWindowTicks) {

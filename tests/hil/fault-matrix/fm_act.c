@@ -136,7 +136,8 @@ int main(int argc, char** argv) {
     const struct action* a = &actions[i];
     int rc;
     sleep_until_s(t0 + a->t_s);
-    const double done_at = now_s() - t0;
+    const double done_mono = now_s();
+    const double done_at = done_mono - t0;
     if (strcmp(a->what, "down") == 0) rc = set_link(argv[1], 0);
     else if (strcmp(a->what, "up") == 0) rc = set_link(argv[1], 1);
     else rc = kill(a->pid, strcmp(a->what, "stop") == 0 ? SIGSTOP : SIGCONT);
@@ -144,7 +145,8 @@ int main(int argc, char** argv) {
       fprintf(stderr, "fm-act: %s at %.3f s failed: %s\n", a->what, a->t_s, strerror(errno));
       failed = 1;
     }
-    printf("FM_ACT %s planned=%.4f done=%.4f\n", a->what, a->t_s, done_at);
+    /* mono: CLOCK_MONOTONIC, the clock of boomrt-ecu's loop and of its transition log. */
+    printf("FM_ACT %s planned=%.4f done=%.4f mono=%.6f\n", a->what, a->t_s, done_at, done_mono);
     fflush(stdout);
   }
   return failed;

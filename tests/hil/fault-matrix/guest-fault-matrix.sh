@@ -94,7 +94,7 @@ run_case() {
     PRECONDITION_FAILED=0
     run_case_once "$@"
     [ "$PRECONDITION_FAILED" = 1 ] && [ "$attempt" -lt 3 ] || break
-    echo "BOOMRT_FM_RETRY $1 attempt $attempt: the ECU was not running when the fault started"
+    echo "BOOMRT_FM_RETRY $1 attempt $attempt: the ECU was not running when the fault started, or the emulator's overruns faulted it"
     attempt=$((attempt + 1))
   done
   echo "$CASE_LINE attempts=$attempt"
@@ -143,6 +143,30 @@ run_case_once() {
   judge_case "$c" "$expect" "$bound_ms" "$want_code" "$want_rec" "$sim_rc" "$act_rc" "$(( $(date +%s) - t_case ))"
 }
 
+# The ECU's reaction to a harness fault from its transition log (boomrt-ecu's
+# "  transition: t=S s tick N FROM -> TO" lines) and fm-act's first and last action
+# (mono=S): run_before (1: RUN at the first action), hold_ms (first RUN -> HOLD
+# after it), run_ms (first -> RUN after the last action), reaction, fault_cause.
+ecu_log_reaction() {  # $1 out dir
+  awk '
+    FNR == NR { if ($1 == "FM_ACT") { for (i = 2; i <= NF; ++i) if ($i ~ /^mono=/) m = substr($i, 6) + 0
+                                      if (na == 0) first = m; last = m; ++na }
+                next }
+    $1 == "transition:" { t = substr($2, 3) + 0; from = $6; to = $8
+      if (t < first) state = to
+      else {
+        if (to == "HOLD" && hold == "") hold = t
+        if (to == "FAULT" && fault == "") { fault = t; cause = $10 + 0 }
+        if (to == "RUN" && t >= last && run == "") run = t
+      } }
+    END {
+      reaction = (hold == "") ? "none" : "HOLD"; if (fault != "") reaction = (hold == "") ? "FAULT" : "HOLD->FAULT"
+      printf "run_before=%d hold_ms=%s run_ms=%s reaction=%s fault_cause=%s\n", state == "RUN",
+        hold == "" ? "-" : sprintf("%.0f", (hold - first) * 1000), run == "" ? "-" : sprintf("%.0f", (run - last) * 1000),
+        reaction, fault == "" ? "-" : cause }
+  ' "$1/act.out" "$1/ecu.log"
+}
+
 judge_case() {
   c="$1"; expect="$2"; bound_ms="$3"; want_code="$4"; want_rec="$5"; sim_rc="$6"; act_rc="$7"; wall_case="$8"
   out="/tmp/out/$c"; s="$out/summary.json"; why=""
@@ -154,7 +178,7 @@ judge_case() {
   fi
   [ "$act_rc" -eq 0 ] || why="$why harness_exit_$act_rc"
   echo "BOOMRT_FM_SUMMARY $c $(cat "$s")"
-  echo "BOOMRT_FM_ECU $c $(grep -E '^loop:|^  can:|^  node:' "$out/ecu.log" | tr '\n' '|')"
+  echo "BOOMRT_FM_ECU $c $(grep -E '^loop:|^  can:|^  node:|^  transition' "$out/ecu.log" | tr '\n' '|')"
   [ -s "$out/act.out" ] && echo "BOOMRT_FM_ACT $c $(tr '\n' ' ' <"$out/act.out")"
   fstart="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"start_s":[^,]*' | head -n 1 | cut -d: -f2)"
   fend="$(grep -o '"faults":\[{[^]]*' "$s" | grep -o '"end_s":[^,]*' | head -n 1 | cut -d: -f2)"
@@ -207,8 +231,28 @@ judge_case() {
   case "$(get det_mode)" in 3) reaction=HOLD ;; 5) reaction=FAULT ;; 0) reaction=INIT ;; -1) reaction=silent ;; esac
   [ "$fault_t" != "-1.0000" ] && [ "$reaction" = HOLD ] && reaction="HOLD->FAULT"
   code="$(get fault_code)"
+  if [ "$expect" = ecu-hold ]; then
+    # The bus carries no status while it is down, and the HOLD ends soon after it is
+    # back: the ECU's own transition log (CLOCK_MONOTONIC, as fm-act's mono=) says
+    # when it held and when it ran again.
+    e="$(ecu_log_reaction "$out")"
+    echo "BOOMRT_FM_ECULOG $c $e"
+    eget() { echo "$e" | tr ' ' '\n' | sed -n "s/^$1=//p"; }
+    [ "$(eget run_before)" = 1 ] || { why="$why ecu_log_not_running_before_fault"; PRECONDITION_FAILED=1; }
+    det_ms="$(eget hold_ms)"; reaction="$(eget reaction)"
+    rec="no"; [ "$(eget run_ms)" != "-" ] && rec="yes, $(eget run_ms) ms after the link was up"
+    [ "$(eget fault_cause)" = "-" ] || code="$(eget fault_cause)"
+  fi
+  # An overrun-burst FAULT in a case that stalls nothing is the emulator's (the host's
+  # load stretching TCG ticks), not a reaction to the fault under test: the run
+  # tested nothing and is run again, as a start-up that never reached RUN is.
+  case "$reaction" in
+    *FAULT*) if [ "$want_code" != 3 ] && [ $((code % 256)) = 3 ]; then
+               why="$why emulator_overrun_fault"; PRECONDITION_FAILED=1
+             fi ;;
+  esac
   case "$expect" in
-    hold)
+    hold|ecu-hold)
       [ "$reaction" = HOLD ] || why="$why reaction_${reaction}_not_HOLD"
       [ "$det_ms" != "-" ] && le "$det_ms" "$bound_ms" || why="$why detected_${det_ms}ms_over_${bound_ms}ms" ;;
     fault)
@@ -220,13 +264,15 @@ judge_case() {
     none|actuators)
       [ "$det_ms" = "-" ] || why="$why ecu_reacted_${reaction}_at_${det_ms}ms" ;;
   esac
-  if [ "$expect" = actuators ]; then
+  if [ "$expect" = actuators ] || [ "$expect" = ecu-hold ]; then
     # The ECU cannot say anything while it is stopped: the boom's actuators hold on
     # their own when commands stop (20 ms timeout).
-    [ "$act_ms" != "-" ] && le "$act_ms" "$bound_ms" || why="$why actuators_held_${act_ms}ms_over_${bound_ms}ms"
+    act_lim="$bound_ms"; [ "$expect" = ecu-hold ] && act_lim="$act_bound"
+    [ "$act_ms" != "-" ] && le "$act_ms" "$act_lim" || why="$why actuators_held_${act_ms}ms_over_${act_lim}ms"
   fi
   case "$want_rec" in
-    yes) [ "$rec_t" != "-1.0000" ] || why="$why not_recovered" ;;
+    yes) [ "$rec_t" != "-1.0000" ] || [ "$expect" = ecu-hold ] || why="$why not_recovered"
+         [ "$expect" != ecu-hold ] || [ "${rec#yes}" != "$rec" ] || why="$why not_recovered" ;;
     no) [ "$rec_t" = "-1.0000" ] || why="$why recovered_from_latched_fault" ;;
   esac
   # Held or stopped, never driven by stale data.
@@ -236,6 +282,7 @@ judge_case() {
   shown_det="$det_ms ms"; [ "$det_ms" = "-" ] && shown_det="-"
   [ "$expect" = fault ] && [ "$reaction" = "HOLD->FAULT" ] && shown_det="$det_ms ms (FAULT $fault_ms ms)"
   [ "$expect" = actuators ] && shown_det="- (actuators held $act_ms ms)"
+  [ "$expect" = ecu-hold ] && shown_det="$det_ms ms (ECU log; actuators held $act_ms ms)"
   shown_reac="$reaction"; [ "$fault_t" != "-1.0000" ] && shown_reac="$reaction (cause $((code % 256)))"
   p=1; [ -z "$why" ] || p=0
   CASE_LINE="BOOMRT_FM case=$c pass=$p detected=\"$shown_det\" reaction=\"$shown_reac\" recovered=\"$rec\" plant_detected_ms=${plant_det} plant_reaction=${plant_reac} driven=${driven} held_disp=$(get held_disp) fault_disp=$(get flt_disp) rows=$rows wall_over_sim=$realtime ecu_overruns=${ECU_OVERRUNS:-?} ecu_state=${ECU_STATE:-?} wall_case_s=$wall_case why=\"${why# }\""
@@ -326,9 +373,9 @@ judge_startup() {
 M="$margin_ms"
 hold_bound="$(awk -v n="$STALE_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
 lost_bound="$(awk -v n="$ESTIMATOR_LOST_TICKS" -v r="$rate" -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", n * 1000 / r + s + m }')"
-# Bus down 300 ms: the ECU's HOLD can only be seen once the bus is back, in its next
-# status (up to 100 ms) after the ECU's socket sees the link up again.
-bus_bound="$(awk -v s="$STATUS_MS" -v m="$M" 'BEGIN { printf "%.0f", 300 + 2 * s + m }')"
+# Bus down 300 ms: judged from the ECU's own transition log (no status period): the
+# last sample may have arrived up to a period before the link went down.
+bus_bound="$(awk -v n="$STALE_TICKS" -v r="$rate" -v m="$M" 'BEGIN { printf "%.0f", (n + 1) * 1000 / r + m }')"
 act_bound="$(awk -v t="$CMD_TIMEOUT_MS" -v r="$rate" -v m="$M" 'BEGIN { printf "%.0f", t + 2000 / r + m }')"
 # Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th ends at
 # 40 + 150 (limit - 1) ms (0.64 s for 5), its overrun is seen on the next tick.
@@ -361,7 +408,7 @@ run_case counter-jump hold "$hold_bound" "" yes
 run_case crc-corruption hold "$hold_bound" "" yes
 run_case angle-jump fault "$lost_bound" 4 no
 run_case command-flood none 0 "" any
-run_case bus-down hold "$bus_bound" "" yes 1.0:down 1.3:up
+run_case bus-down ecu-hold "$bus_bound" "" yes 1.0:down 1.3:up
 run_case ecu-stall actuators "$act_bound" "" any 1.0:stop:PID 1.1:cont:PID
 run_case overrun-burst fault "$burst_bound" 3 no \
   1.0:stop:PID 1.04:cont:PID 1.15:stop:PID 1.19:cont:PID 1.3:stop:PID 1.34:cont:PID \

@@ -60,6 +60,13 @@ struct FaultConfig {
   std::uint32_t hold_max_ticks = 500;          // HOLD -> FAULT
   std::uint32_t overrun_window_ticks = 1000;   // sliding window for overruns
   std::uint32_t overrun_limit = 5;             // overruns in the window -> FAULT
+  // Used by the caller that judges input_valid (ecu::Executive): a tick's input is
+  // valid when every joint's newest accepted sample is at most input_max_age_ticks - 1
+  // ticks old. 1: it arrived this tick. 2 tolerates a sensor node free-running at the
+  // loop's own rate, whose frames alias to 0 and 2 per tick when the two are in phase
+  // (INIT would otherwise never see init_valid_ticks valid ticks in a row); every
+  // stale reaction then comes input_max_age_ticks - 1 ticks later.
+  std::uint32_t input_max_age_ticks = 1;
 };
 
 struct FaultInput {

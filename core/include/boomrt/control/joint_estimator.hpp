@@ -79,6 +79,9 @@ struct EstimatorReport {
   JointMask predicted = 0;  // no fresh sample this tick
   JointMask rejected = 0;   // sample refused this tick
   JointMask lost = 0;       // too many rejections in a row
+  // Ticks since the oldest of the joints' newest samples (0: every joint had one this
+  // tick); saturates at reacquire_after_missed.
+  std::uint32_t oldest_sample_ticks = 0;
 };
 
 // Monotonic counters (telemetry).
@@ -238,6 +241,10 @@ class JointEstimator {
       state_.qdd[i] = reacquire ? S(0) : qdd_pred + two_gamma_over_T2_[u] * rr;
     }
     rep.lost = lost_;
+    for (int i = 0; i < N; ++i) {
+      const std::uint32_t m = consecutive_missed_[static_cast<unsigned>(i)];
+      rep.oldest_sample_ticks = m > rep.oldest_sample_ticks ? m : rep.oldest_sample_ticks;
+    }
     if (lost_ != 0U) {
       rep.status = EstimatorStatus::kLost;
     } else if (initialized_ != all_joints<N>()) {

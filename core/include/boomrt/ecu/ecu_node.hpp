@@ -14,6 +14,8 @@
 //              EcuHeartbeat, ControllerStatus   10 Hz and on every change of state
 // Telemetry rates run on absolute time (now_us): a due message goes out on the first
 // tick at or after its time, the next is due one period later (no burst after a gap).
+// Every change of state also goes into a fixed-size TransitionLog (time, tick, from,
+// to, cause), which a lost status frame cannot take away.
 // No heap; the per-tick work is fixed apart from the rate-divided telemetry.
 #include <array>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include "boomrt/can/message_tx.hpp"
 #include "boomrt/can/rx_dispatcher.hpp"
 #include "boomrt/ecu/executive.hpp"
+#include "boomrt/ecu/transition_log.hpp"
 
 namespace boomrt::ecu {
 
@@ -87,6 +90,8 @@ template <typename S, int N>
 class EcuNode {
  public:
   using Set = can::MessageSet<S, N>;
+  static constexpr std::size_t kTransitionLogSize = 32;
+  using Transitions = TransitionLog<kTransitionLogSize>;
   static constexpr std::size_t kMaxTxFrames = Set::Commands::kSpec.frames + Set::Wheels::kSpec.frames +
                                               Set::Wrench::kSpec.frames + Set::Stability::kSpec.frames +
                                               Set::Envelope::kSpec.frames + Set::EcuHeartbeat::kSpec.frames +
@@ -170,6 +175,9 @@ class EcuNode {
 
     const std::uint32_t refused_before = out_.counters.set_points_refused;
     executive_.step(in_, out_);
+    if (out_.fault.entered) {
+      transitions_.record({now_us, counters_.ticks, out_.fault.previous, out_.fault.state, out_.fault.cause});
+    }
     if (new_set_point) set_point_refused_ = out_.counters.set_points_refused != refused_before;
 
     // Every tick: the joint commands.
@@ -190,6 +198,7 @@ class EcuNode {
   const can::RxDispatcher<S, N>& dispatcher() const { return dispatcher_; }
   const Executive<S, N>& executive() const { return executive_; }
   const can::CanAddressing& addressing() const { return addressing_; }
+  const Transitions& transitions() const { return transitions_; }
 
  private:
   static bool due(std::uint64_t now_us, std::uint64_t& next_us, std::uint64_t period_us) {
@@ -284,6 +293,7 @@ class EcuNode {
   bool have_set_point_ = false;
   bool set_point_refused_ = false;
   EcuNodeCounters counters_{};
+  Transitions transitions_{};
 };
 
 }  // namespace boomrt::ecu

@@ -110,6 +110,7 @@ enum class ExecutiveConfigError : std::uint8_t {
   kFault,
   kEffortLimit,
   kLookahead,
+  kInputMaxAge,  // fault.input_max_age_ticks > estimator.reacquire_after_missed
 };
 
 inline const char* to_string(ExecutiveConfigError e) {
@@ -122,6 +123,8 @@ inline const char* to_string(ExecutiveConfigError e) {
     case ExecutiveConfigError::kFault: return "fault state machine configuration refused";
     case ExecutiveConfigError::kEffortLimit: return "effort limits must be finite and positive";
     case ExecutiveConfigError::kLookahead: return "envelope lookahead must be finite and not negative";
+    case ExecutiveConfigError::kInputMaxAge:
+      return "fault input_max_age_ticks must not exceed estimator reacquire_after_missed";
   }
   return "?";
 }
@@ -192,6 +195,11 @@ class Executive {
       return ExecutiveConfigError::kEnvelope;
     }
     if (fault_.configure(config.fault) != control::FaultConfigError::kOk) return ExecutiveConfigError::kFault;
+    // The estimator's count of ticks without a sample stops at reacquire_after_missed:
+    // an age limit beyond it would never call the input stale.
+    if (config.fault.input_max_age_ticks > config.estimator.reacquire_after_missed) {
+      return ExecutiveConfigError::kInputMaxAge;
+    }
     boom_ = &boom;
     truck_ = &truck;
     config_ = config;
@@ -222,7 +230,10 @@ class Executive {
 
     // 2. Fault state machine.
     control::FaultInput fin;
-    fin.input_valid = out.estimator.status == control::EstimatorStatus::kOk;
+    // Valid: every joint has an accepted sample younger than input_max_age_ticks.
+    fin.input_valid = out.estimator.status == control::EstimatorStatus::kOk ||
+                      (out.estimator.status == control::EstimatorStatus::kPredicted &&
+                       out.estimator.oldest_sample_ticks < config_.fault.input_max_age_ticks);
     fin.overrun = in.overrun;
     fin.reset_request = in.reset_request;
     fin.external_fault = out.estimator.status == control::EstimatorStatus::kLost ? control::FaultCause::kEstimatorLost
