@@ -144,6 +144,10 @@ TEST(Stability, PerTickFromLoadsMatchesQuasiStatic) {
   EXPECT_NEAR(st.cop_y_m, a.stability.cop_y_m, 1e-9);
   EXPECT_NEAR(st.cop_margin_m, a.stability.cop_margin_m, 1e-9);
   EXPECT_NEAR(st.force_angle_Nrad, a.stability.force_angle_Nrad, 1e-9);
+  EXPECT_NEAR(st.applied_force_angle_Nrad, a.stability.force_angle_Nrad, 1e-9);
+  EXPECT_EQ(st.critical_edge, a.stability.critical_edge);
+  EXPECT_FALSE(st.tip_over);
+  EXPECT_FALSE(st.applied_tip_over);
   EXPECT_EQ(st.min_load_corner, a.stability.min_load_corner);
 }
 
@@ -199,11 +203,18 @@ TEST(Stability, PerTickMinimumMatchesAllEdges) {
     for (double v : a.stability.edge_angle_rad) min_angle = std::min(min_angle, v);
     EXPECT_DOUBLE_EQ(a.stability.force_angle_rad, min_angle);
     bt::WheelLoads<double> loads;
-    loads.load_N = m.static_load_N;  // any loads: the force angle does not use them
+    loads.load_N = m.static_load_N;  // any loads: the applied force angle does not use them
     const auto st = bt::evaluate_stability(m, loads, in.cg_wrench, in.gravity_mps2, thr);
-    EXPECT_EQ(st.critical_edge, a.stability.critical_edge);
-    EXPECT_DOUBLE_EQ(st.force_angle_rad, a.stability.force_angle_rad);
-    EXPECT_DOUBLE_EQ(st.edge_angle_rad[bt::index(st.critical_edge)], st.force_angle_rad);
+    EXPECT_EQ(st.applied_critical_edge, a.stability.critical_edge);
+    EXPECT_DOUBLE_EQ(st.applied_force_angle_rad, a.stability.force_angle_rad);
+    EXPECT_EQ(st.applied_tip_over, a.stability.tip_over);
+    // With the quasi-static loads (the truck at rest) the per-tick force angle, the
+    // one from the loads, is the same measure: same edge, same value to rounding.
+    if (a.status != bt::QuasiStaticStatus::kOk) continue;
+    const auto rest = bt::evaluate_stability(m, a.loads, in.cg_wrench, in.gravity_mps2, thr);
+    EXPECT_EQ(rest.critical_edge, a.stability.critical_edge);
+    EXPECT_NEAR(rest.force_angle_rad, a.stability.force_angle_rad, 1e-9);
+    EXPECT_DOUBLE_EQ(rest.edge_angle_rad[bt::index(rest.critical_edge)], rest.force_angle_rad);
   }
 }
 

@@ -38,14 +38,25 @@ TruckAssessment<S> assess_truck(const TruckModel<S>& m, const TruckInputs<S>& in
   if (out.status == QuasiStaticStatus::kRejectedInput) {
     out.stability.rejected_input = true;
     out.stability.tip_over = true;
+    out.stability.applied_tip_over = true;
     out.stability.tip_over_imminent = true;
     return out;
   }
   S cx = S(0), cy = S(0), total = S(0);
   const bool valid = applied_centre_of_pressure(m, in.cg_wrench, in.gravity_mps2, cx, cy, total);
-  out.stability.tip_over = out.status == QuasiStaticStatus::kTipOver;
-  detail::fill_stability(m, out.loads, cx, cy, valid, in.cg_wrench, in.gravity_mps2, thr, true,
-                         out.stability);
+  // At rest the truck's inertia is zero: the force angle is the applied one, with
+  // every edge's angle (the loads are zero when there is no equilibrium).
+  Stability<S>& st = out.stability;
+  detail::fill_load_measures(m, out.loads, cx, cy, valid, st);
+  (void)detail::min_force_angle(detail::applied_edge_force_angles(m, in.cg_wrench, in.gravity_mps2),
+                                st.force_angle_rad, st.force_angle_Nrad, st.critical_edge, &st.edge_angle_rad);
+  st.tip_over = out.status == QuasiStaticStatus::kTipOver || st.cop_margin_m < S(0) ||
+                st.force_angle_Nrad < S(0);
+  st.applied_force_angle_Nrad = st.force_angle_Nrad;
+  st.applied_force_angle_rad = st.force_angle_rad;
+  st.applied_critical_edge = st.critical_edge;
+  st.applied_tip_over = st.tip_over;
+  detail::fill_imminent(thr, st);
   return out;
 }
 

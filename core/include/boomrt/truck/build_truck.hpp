@@ -67,6 +67,11 @@ BuildStatus build_truck(const TruckParams<S>& p, TruckModel<S>& model, TruckFiel
     m.tip_couple_per_Nm[e] = (l / l_norm).cross(axis) / l_norm;
     m.tip_normal_out_m[e] = -(l.x() * m.edge_normal_x[e] + l.y() * m.edge_normal_y[e]);
     m.tip_normal_up_m[e] = l.z();
+    for (std::size_t i = 0; i < kCorners; ++i) {
+      const bool on_edge = i == a || i == b;
+      m.corner_lever_m[e][i] =
+          on_edge ? S(0) : m.edge_normal_x[e] * m.x_m[i] + m.edge_normal_y[e] * m.y_m[i] - m.edge_offset_m[e];
+    }
   }
   for (std::size_t i = 0; i < kCorners; ++i) {
     m.unsprung_first_moment_kgm += m.unsprung_mass_kg[i] * Vec3<S>(m.x_m[i], m.y_m[i], -p.cg_height_m);

@@ -60,6 +60,10 @@ struct TruckModel {
   std::array<Vec3<S>, kEdges> tip_couple_per_Nm{};
   std::array<S, kEdges> tip_normal_out_m{};
   std::array<S, kEdges> tip_normal_up_m{};
+  // Per edge, how far each corner lies inside it [m]: the lever of that wheel's load
+  // about the tipping axis. Exactly zero for the edge's own two corners, so the
+  // support's moment about an edge is exactly zero once the other pair has lifted.
+  std::array<Corners<S>, kEdges> corner_lever_m{};
   Vec3<S> unsprung_first_moment_kgm = Vec3<S>::Zero();  // sum m_u,i (x_i, y_i, -h)
   Corners<S> inverse_static_load_perN{};
 };

@@ -7,15 +7,30 @@
 //      positive inside, negative outside.
 //  (c) the force-angle stability measure (Papadopoulos and Rey, ICRA 1996): for
 //      each tipping axis (polygon edge, at the ground), the angle between the net
-//      force f* (the net non-support force on the vehicle, its moment about the
-//      axis folded in as an equivalent couple) and the axis normal l from the
-//      reference point to the axis; beta = min over edges of theta_i * |f_r|.
-//      Positive is stable, zero is the onset of tip-over about that edge.
-// The reference point is the sprung CG, where the boom's CG wrench is given; the
-// net force is the truck's weight plus the boom's force and the net moment is the
-// boom's moment plus the unsprung weights' moment. That is the combined truck+boom
-// system, whose moment about every tipping axis this reproduces exactly, so beta
-// changes sign exactly when the centre of pressure crosses that edge.
+//      force f* (the net non-support force on the vehicle, inertial forces
+//      included, its moment about the axis folded in as an equivalent couple) and
+//      the axis normal l from the reference point to the axis; beta = min over
+//      edges of theta_i * |f_r|. Positive is stable, zero is the onset of tip-over
+//      about that edge.
+// The reference point is the sprung CG, where the boom's CG wrench is given.
+//
+// Two net wrenches, two force angles:
+//  * applied_force_angle: the boom's wrench plus the vehicle's weight, the truck's
+//    own accelerations left out. It is P&R for a rigid truck, or for this wrench
+//    held until the truck is at rest: negative means the boom's wrench exceeds what
+//    the truck can hold statically. It changes sign exactly where the applied
+//    centre of pressure (applied_centre_of_pressure) crosses the edge.
+//  * force_angle (per tick, evaluate_stability): P&R with every inertial force,
+//    the sprung body's heave/roll/pitch and the wheels' included. Newton-Euler of
+//    the whole vehicle makes that net wrench minus the ground's, so it follows from
+//    the wheel loads (and the tires' horizontal reaction of the applied horizontal
+//    force): the restoring moment about edge e is  sum_i N_i d_ie  (d_ie: corner
+//    i's distance inside e). It agrees in sign with the loads' centre of pressure
+//    and is zero exactly when both wheels off an edge carry nothing (the truck
+//    pivots on that edge). On the compliant truck the two differ during fast
+//    transients: a 12 ms wrench pulse beyond tip-over is taken by the body's roll
+//    inertia (roll period ~0.4 s) and no wheel lifts.
+// assess_truck() is quasi-static (the truck at rest), where the two coincide.
 #include <cmath>
 #include <limits>
 
@@ -75,15 +90,24 @@ struct Stability {
   S cop_y_m = S(0);
   S cop_margin_m = S(0);              // signed distance inside the wheel polygon
   Edge cop_edge = Edge::kNone;        // edge nearest the centre of pressure
-  S force_angle_Nrad = S(0);          // beta = min theta_i |f_r|
+  S force_angle_Nrad = S(0);          // beta = min theta_i |f_r|, inertia included
   S force_angle_rad = S(0);           // min theta_i
   Edge critical_edge = Edge::kNone;   // edge of the minimum force angle
   // theta_i per edge (front, left, rear, right). assess_truck() fills all four;
   // the per-tick evaluate_stability() only the critical edge's (the rest NaN), as
   // it finds the minimum by a pseudo-angle and calls atan2 once.
   std::array<S, kEdges> edge_angle_rad{};
-  bool tip_over = false;              // no equilibrium: CoP outside or beta < 0
-  bool tip_over_imminent = false;     // tip_over, or a measure below its threshold
+  // The force angle of the boom's wrench and the weight alone (rigid truck / the
+  // wrench held): per tick a prediction, not the truck's present state.
+  S applied_force_angle_Nrad = S(0);
+  S applied_force_angle_rad = S(0);
+  Edge applied_critical_edge = Edge::kNone;
+  bool applied_tip_over = false;      // the wrench, held, has no equilibrium
+  bool tip_over = false;              // no support margin: per tick, pivoting on an
+                                      // edge or off the ground; quasi-static, no
+                                      // equilibrium (CoP outside or beta < 0)
+  bool tip_over_imminent = false;     // tip_over, applied_tip_over, or a measure
+                                      // (either force angle) below its threshold
   bool rejected_input = false;        // non-finite loads, wrench or gravity: fail safe,
                                       // both flags set, measures not computed
 };
@@ -91,14 +115,15 @@ struct Stability {
 namespace detail {
 
 // A value that orders angles atan2(y, x) in (-pi, pi] like the angles themselves,
-// with one division instead of an atan2 (the "diamond angle", made signed).
+// with one division instead of an atan2 (the "diamond angle", made signed). A
+// negative zero y with x < 0 is -pi for atan2, so it orders first here too.
 template <typename S>
 S pseudo_angle(S y, S x) {
   const S sum = std::fabs(x) + std::fabs(y);
   if (!(sum > S(0))) return S(0);
   const S r = y / sum;  // in [-1, 1]
   if (x >= S(0)) return r;
-  return y >= S(0) ? S(2) - r : S(-2) - r;
+  return std::signbit(y) ? S(-2) - r : S(2) - r;
 }
 
 // Signed distance of a point (truck axes, ground plane) inside the wheel polygon:
@@ -116,11 +141,94 @@ S polygon_margin(const TruckModel<S>& m, S x_m, S y_m, Edge& edge) {
   return margin;
 }
 
+// Per tipping axis, in the plane normal to it: y = l x f* (the restoring moment of
+// the net wrench about the axis [N m], positive when f* points inside l) and
+// x = l . f*, so theta = atan2(y, x); f_norm = |f_r|.
 template <typename S>
-void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_m, S cop_y_m,
-                    bool cop_valid, const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
-                    const StabilityThresholds<S>& thr, bool all_edge_angles, Stability<S>& st) {
-  // (a) load ratio.
+struct EdgeForceAngles {
+  std::array<S, kEdges> y{};
+  std::array<S, kEdges> x{};
+  S f_norm = S(0);
+};
+
+// l . f* = l . f_r (the couple's equivalent force is normal to l); in-plane
+// components: u outward (horizontal), w up.
+template <typename S>
+S normal_dot_force(const TruckModel<S>& m, std::size_t e, const Vec3<S>& f_r) {
+  const S f_u = -(f_r.x() * m.edge_normal_x[e] + f_r.y() * m.edge_normal_y[e]);
+  return m.tip_normal_out_m[e] * f_u + m.tip_normal_up_m[e] * f_r.z();
+}
+
+// The applied net wrench: the boom's wrench plus the weights, no truck inertia.
+template <typename S>
+EdgeForceAngles<S> applied_edge_force_angles(const TruckModel<S>& m, const Wrench<S>& cg_wrench,
+                                             const Vec3<S>& gravity_mps2) {
+  EdgeForceAngles<S> out;
+  const Vec3<S> f_r = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
+  const Vec3<S> n_r = cg_wrench.moment_Nm + m.unsprung_first_moment_kgm.cross(gravity_mps2);
+  out.f_norm = f_r.norm();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const Vec3<S>& axis = m.tip_axis[e];
+    // f* = f_r without its component along the axis, plus the moment about the
+    // axis as an equivalent force at l.
+    const Vec3<S> f_star = f_r - axis.dot(f_r) * axis + axis.dot(n_r) * m.tip_couple_per_Nm[e];
+    const S f_u = -(f_star.x() * m.edge_normal_x[e] + f_star.y() * m.edge_normal_y[e]);
+    const S f_w = f_star.z();
+    const S l_u = m.tip_normal_out_m[e], l_w = m.tip_normal_up_m[e];
+    out.y[e] = l_w * f_u - l_u * f_w;
+    out.x[e] = l_u * f_u + l_w * f_w;
+  }
+  return out;
+}
+
+// The net wrench with every inertial force, from the ground's reaction: the loads
+// vertically, and horizontally the tires' reaction of the applied horizontal force
+// (the ride model has no horizontal motion). Restoring moment: sum_i N_i d_ie.
+template <typename S>
+EdgeForceAngles<S> loaded_edge_force_angles(const TruckModel<S>& m, const WheelLoads<S>& loads,
+                                            const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2) {
+  EdgeForceAngles<S> out;
+  S total_N = S(0);
+  for (std::size_t i = 0; i < kCorners; ++i) total_N += loads.load_N[i];
+  const Vec3<S> f_applied = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
+  const Vec3<S> f_r(f_applied.x(), f_applied.y(), -total_N);
+  out.f_norm = f_r.norm();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    S moment = S(0);
+    for (std::size_t i = 0; i < kCorners; ++i) moment += loads.load_N[i] * m.corner_lever_m[e][i];
+    out.y[e] = moment;
+    out.x[e] = normal_dot_force(m, e, f_r);
+  }
+  return out;
+}
+
+// The minimum over the edges (by pseudo-angle, one atan2), and every edge's angle
+// when `per_edge` is given. Returns the smallest restoring moment [N m].
+template <typename S>
+S min_force_angle(const EdgeForceAngles<S>& a, S& angle_rad, S& beta_Nrad, Edge& edge,
+                  std::array<S, kEdges>* per_edge) {
+  S best = std::numeric_limits<S>::max();
+  S best_y = S(0), best_x = S(1);
+  S min_moment = std::numeric_limits<S>::max();
+  for (std::size_t e = 0; e < kEdges; ++e) {
+    const S p = pseudo_angle(a.y[e], a.x[e]);
+    const bool lower = p < best;
+    best = lower ? p : best;
+    best_y = lower ? a.y[e] : best_y;
+    best_x = lower ? a.x[e] : best_x;
+    edge = lower ? static_cast<Edge>(e) : edge;
+    min_moment = a.y[e] < min_moment ? a.y[e] : min_moment;
+    if (per_edge != nullptr) (*per_edge)[e] = std::atan2(a.y[e], a.x[e]);
+  }
+  angle_rad = std::atan2(best_y, best_x);
+  beta_Nrad = angle_rad * a.f_norm;
+  return min_moment;
+}
+
+// (a) and (b): load ratio and the centre of pressure's margin.
+template <typename S>
+void fill_load_measures(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_m, S cop_y_m,
+                        bool cop_valid, Stability<S>& st) {
   st.min_load_ratio = std::numeric_limits<S>::max();
   for (std::size_t i = 0; i < kCorners; ++i) {
     const S r = loads.load_N[i] * m.inverse_static_load_perN[i];
@@ -129,7 +237,6 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
       st.min_load_corner = static_cast<Corner>(i);
     }
   }
-  // (b) centre of pressure margin.
   st.cop_x_m = cop_x_m;
   st.cop_y_m = cop_y_m;
   st.cop_margin_m = polygon_margin(m, cop_x_m, cop_y_m, st.cop_edge);
@@ -138,40 +245,25 @@ void fill_stability(const TruckModel<S>& m, const WheelLoads<S>& loads, S cop_x_
     st.cop_margin_m = -std::numeric_limits<S>::max();
     st.cop_edge = Edge::kNone;
   }
-  // (c) force angle, with the per-edge geometry precomputed in the model.
-  const Vec3<S> f_r = cg_wrench.force_N + m.vehicle_mass_kg * gravity_mps2;
-  const Vec3<S> n_r = cg_wrench.moment_Nm + m.unsprung_first_moment_kgm.cross(gravity_mps2);
-  const S f_norm = f_r.norm();
-  S best = std::numeric_limits<S>::max();
-  S best_y = S(0), best_x = S(1);
-  for (std::size_t e = 0; e < kEdges; ++e) {
-    const Vec3<S>& axis = m.tip_axis[e];
-    // f* = f_r without its component along the axis, plus the moment about the
-    // axis as an equivalent force at l.
-    const Vec3<S> f_star = f_r - axis.dot(f_r) * axis + axis.dot(n_r) * m.tip_couple_per_Nm[e];
-    // In the plane normal to the axis: u outward (horizontal), w up. Stable when
-    // f* points inside l, i.e. the 2-D cross product l x f* is negative.
-    const S f_u = -(f_star.x() * m.edge_normal_x[e] + f_star.y() * m.edge_normal_y[e]);
-    const S f_w = f_star.z();
-    const S l_u = m.tip_normal_out_m[e], l_w = m.tip_normal_up_m[e];
-    const S y = l_w * f_u - l_u * f_w;  // theta = atan2(y, x)
-    const S x = l_u * f_u + l_w * f_w;
-    const S p = pseudo_angle(y, x);
-    if (p < best) {
-      best = p;
-      best_y = y;
-      best_x = x;
-      st.critical_edge = static_cast<Edge>(e);
-    }
-    st.edge_angle_rad[e] = all_edge_angles ? std::atan2(y, x) : std::numeric_limits<S>::quiet_NaN();
-  }
-  st.force_angle_rad = std::atan2(best_y, best_x);
-  if (st.critical_edge != Edge::kNone) st.edge_angle_rad[index(st.critical_edge)] = st.force_angle_rad;
-  st.force_angle_Nrad = st.force_angle_rad * f_norm;
-  st.tip_over = st.tip_over || st.cop_margin_m < S(0) || st.force_angle_Nrad < S(0);
-  st.tip_over_imminent = st.tip_over || st.min_load_ratio < thr.min_load_ratio ||
+}
+
+template <typename S>
+void fill_applied_force_angle(const TruckModel<S>& m, const Wrench<S>& cg_wrench,
+                              const Vec3<S>& gravity_mps2, Stability<S>& st) {
+  (void)min_force_angle(applied_edge_force_angles(m, cg_wrench, gravity_mps2), st.applied_force_angle_rad,
+                        st.applied_force_angle_Nrad, st.applied_critical_edge,
+                        static_cast<std::array<S, kEdges>*>(nullptr));
+  // Nothing presses the truck onto the ground (sum N = -F_z - m_v g_z <= 0).
+  const S pressing_N = -cg_wrench.force_N.z() - m.vehicle_mass_kg * gravity_mps2.z();
+  st.applied_tip_over = st.applied_force_angle_Nrad < S(0) || !(pressing_N > S(0));
+}
+
+template <typename S>
+void fill_imminent(const StabilityThresholds<S>& thr, Stability<S>& st) {
+  st.tip_over_imminent = st.tip_over || st.applied_tip_over || st.min_load_ratio < thr.min_load_ratio ||
                          st.cop_margin_m < thr.min_cop_margin_m ||
-                         st.force_angle_Nrad < thr.min_force_angle_Nrad;
+                         st.force_angle_Nrad < thr.min_force_angle_Nrad ||
+                         st.applied_force_angle_Nrad < thr.min_force_angle_Nrad;
 }
 
 }  // namespace detail
@@ -207,8 +299,6 @@ bool applied_centre_of_pressure(const TruckModel<S>& m, const Wrench<S>& w,
   return true;
 }
 
-// Stability of the present tick from measured or simulated wheel loads (the CoP
-// is the loads' own), with the CG wrench and gravity of the same tick.
 // How far inside the wheel polygon the centre of pressure of a wrench's ground
 // reaction lies [m], from the wrench alone (no load solve): the cheap margin the
 // envelope protection evaluates twice per tick. The lowest finite value when
@@ -221,6 +311,11 @@ S applied_cop_margin(const TruckModel<S>& m, const Wrench<S>& w, const Vec3<S>& 
   return detail::polygon_margin(m, x, y, edge);
 }
 
+// Stability of the present tick from measured or simulated wheel loads, with the
+// CG wrench and gravity of the same tick: the CoP is the loads' own and the force
+// angle includes the truck's inertia (it follows from the loads), so both describe
+// the truck as it moves; tip_over = pivoting on an edge (both wheels off it carry
+// nothing) or off the ground. The applied_* force angle is the wrench's alone.
 template <typename S>
 Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loads,
                                 const Wrench<S>& cg_wrench, const Vec3<S>& gravity_mps2,
@@ -232,6 +327,7 @@ Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loa
   if (!finite) {
     st.rejected_input = true;
     st.tip_over = true;
+    st.applied_tip_over = true;
     st.tip_over_imminent = true;
     return st;
   }
@@ -242,8 +338,18 @@ Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loa
     sn += loads.load_N[i];
   }
   const bool valid = sn > S(0);
-  detail::fill_stability(m, loads, valid ? sx / sn : S(0), valid ? sy / sn : S(0), valid,
-                         cg_wrench, gravity_mps2, thr, false, st);
+  detail::fill_load_measures(m, loads, valid ? sx / sn : S(0), valid ? sy / sn : S(0), valid, st);
+  const S min_moment_Nm =
+      detail::min_force_angle(detail::loaded_edge_force_angles(m, loads, cg_wrench, gravity_mps2),
+                              st.force_angle_rad, st.force_angle_Nrad, st.critical_edge,
+                              static_cast<std::array<S, kEdges>*>(nullptr));
+  for (std::size_t e = 0; e < kEdges; ++e) st.edge_angle_rad[e] = std::numeric_limits<S>::quiet_NaN();
+  if (st.critical_edge != Edge::kNone) st.edge_angle_rad[index(st.critical_edge)] = st.force_angle_rad;
+  detail::fill_applied_force_angle(m, cg_wrench, gravity_mps2, st);
+  // Loads are >= 0, so the support's moment about an edge is >= 0: it reaches 0
+  // (exactly, the edge's own corners have zero lever) when the other pair lifts.
+  st.tip_over = !valid || !(min_moment_Nm > S(0));
+  detail::fill_imminent(thr, st);
   return st;
 }
 
