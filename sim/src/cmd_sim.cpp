@@ -145,13 +145,7 @@ struct RunSim {
       const int rc = run->run(&g_stop);
       if (rc != 0) exit_code = rc;
       if (args.has("json")) {
-        std::FILE* f = std::fopen((o.out_dir + "/summary.json").c_str(), "r");
-        if (f != nullptr) {
-          char buf[4096];
-          std::size_t n;
-          while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) std::fwrite(buf, 1, n, stdout);
-          std::fclose(f);
-        }
+        std::fputs(run->summary_json().c_str(), stdout);
       } else if (rc == 0) {
         run->print_digest(stdout);
       }

@@ -83,6 +83,8 @@ class SimRun {
   int run(const volatile bool* stop);
   // A few lines for people: settling, overshoot, error, stability, faults, where the files are.
   void print_digest(std::FILE* out) const;
+  // summary.json's text as run() wrote it (empty before).
+  const std::string& summary_json() const { return summary_json_; }
 
  private:
   void drain_boom(std::uint64_t now_us);
@@ -93,7 +95,7 @@ class SimRun {
   void setup_log();
   void log_row(double t_s, const can::JointCommands<double, N>& cmd);
   void observe(double t_s, const can::JointCommands<double, N>& cmd);
-  bool write_summary(bool interrupted, double wall_s, const std::string& plot_error, std::string& error) const;
+  bool write_summary(bool interrupted, double wall_s, const std::string& plot_error, std::string& error);
 
   const LoadedMachine<N>& m_;
   const truck::TruckModel<double>& truck_;
@@ -102,6 +104,7 @@ class SimRun {
   std::uint64_t period_us_ = 1000;
   double dt_s_ = 0.001;
   double duration_s_ = 0;
+  std::string summary_json_;
 
   sim::BoomTruckPlant<N> plant_{};
   sim::JointSensors<N> sensors_{};

@@ -474,7 +474,7 @@ void SimRun<N>::print_digest(std::FILE* out) const {
 
 template <int N>
 bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string& plot_error,
-                              std::string& error) const {
+                              std::string& error) {
   const sim::PlantSample<N>& p = plant_.sample();
   JsonWriter j;
   j.begin_object();
@@ -565,8 +565,9 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   j.key("csv_rows").value(static_cast<double>(log_.rows()));
   j.key("plots_error").value(plot_error);
   j.end_object();
+  summary_json_ = j.str() + "\n";
   const std::string path = o_.out_dir + "/summary.json";
-  if (!write_file_atomically(path, j.str() + "\n")) {
+  if (!write_file_atomically(path, summary_json_)) {
     error = "cannot write " + path;
     return false;
   }
