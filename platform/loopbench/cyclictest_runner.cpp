@@ -84,6 +84,9 @@ bool parse_cyclictest_output(const std::string& text, CyclictestResult& out) {
   out.latency.mean_us = static_cast<double>(avg_us);
   out.latency.max_us = static_cast<double>(max_us);
   // Nearest-rank percentiles over every sample; a rank among the overflows reads as max.
+  // cyclictest truncates each latency to whole microseconds (bucket b holds [b, b+1)),
+  // so a percentile is its bucket's midpoint, b + 0.5 -- as boomrt's own percentiles
+  // are bin midpoints; reading b would put cyclictest 0.5 us low on average.
   auto percentile = [&](double fraction) {
     if (out.samples == 0) return 0.0;
     std::uint64_t rank = static_cast<std::uint64_t>(std::ceil(fraction * static_cast<double>(out.samples)));
@@ -91,7 +94,7 @@ bool parse_cyclictest_output(const std::string& text, CyclictestResult& out) {
     std::uint64_t seen = 0;
     for (std::size_t us = 0; us < hist.size(); ++us) {
       seen += hist[us];
-      if (seen >= rank) return static_cast<double>(us);
+      if (seen >= rank) return static_cast<double>(us) + 0.5;
     }
     return static_cast<double>(max_us);
   };

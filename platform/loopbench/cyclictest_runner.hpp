@@ -25,7 +25,9 @@ struct CyclictestResult {
   std::string command;
   std::uint64_t samples = 0;   // histogram total + overflows
   std::uint64_t overflows = 0; // samples above histogram_max_us (percentiles there read as max)
-  platform::DistributionSummary latency{};  // us; percentiles at 1 us resolution, mean as cyclictest's (1 us)
+  // us; percentiles are 1 us bucket midpoints (b + 0.5); min, mean, max are
+  // cyclictest's own whole (truncated) microseconds
+  platform::DistributionSummary latency{};
 };
 
 // The cyclictest executable on PATH, or "" when it is not installed.

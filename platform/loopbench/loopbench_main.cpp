@@ -2,6 +2,7 @@
 // with the loop's period, duration and scheduling; then the real PeriodicLoop runs
 // the tick for the same time. Both are reported side by side with the ratio of the
 // p99 wake-up latencies (on a shared VM only that ratio means anything).
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -49,6 +50,18 @@ std::string json_escaped(const std::string& s) {
   return out;
 }
 
+// cyclictest 2.x pins its one thread to the first CPU of its affinity mask when no
+// -a is given; the loop runs on that CPU too, so both see the same interrupts.
+int first_allowed_cpu() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) != 0) return 0;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (CPU_ISSET(c, &set)) return c;
+  }
+  return 0;
+}
+
 double p99_ratio(const platform::LoopStatsSnapshot& loop, const CyclictestResult& ct) {
   if (!ct.ran || !(ct.latency.p99_us > 0)) return NAN;
   return loop.wake_latency.p99_us / ct.latency.p99_us;
@@ -60,6 +73,12 @@ void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeR
   std::printf("boomrt-loopbench: %.0f Hz for %.1f s, %s\n", o.rate_hz, o.seconds, o.rt ? "--rt" : "no --rt");
   std::printf("  scheduling: ");
   platform::print_realtime_report(stdout, rt);
+  if (o.prepare_lead_us > 0) {
+    std::printf("  prepare ahead: %.0f us before each release, %llu prepares (mean %.2f us, max %.2f us), "
+                "%llu woke too late to prepare\n",
+                o.prepare_lead_us, static_cast<unsigned long long>(s.prepares), s.prepare_mean_us, s.prepare_max_us,
+                static_cast<unsigned long long>(s.late_prepares));
+  }
   if (ct.ran) {
     std::printf("  cyclictest: %s\n", ct.command.c_str());
   } else {
@@ -100,6 +119,10 @@ void print_json(const loopbench::LoopbenchOptions& o, const platform::RealtimeRe
               static_cast<unsigned long long>(tc.samples_decoded),
               static_cast<unsigned long long>(tc.position_mismatches + tc.wrench_mismatches));
   std::printf("\"histogram_resolution\": %.5f, ", s.histogram_resolution);
+  std::printf("\"cpu\": %d, \"prepare_lead_us\": %.3f, \"prepares\": %llu, \"late_prepares\": %llu, "
+              "\"prepare_max_us\": %.3f, ",
+              rt.cpu, o.prepare_lead_us, static_cast<unsigned long long>(s.prepares),
+              static_cast<unsigned long long>(s.late_prepares), s.prepare_max_us);
   std::printf("\"compute_us\": ");
   platform::write_summary_json(stdout, s.compute);
   std::printf(", \"wake_latency_us\": ");
@@ -141,6 +164,8 @@ int main(int argc, char** argv) {
                  loopbench::loopbench_usage());
     return kExitUsage;
   }
+
+  if (opt.cpu < 0) opt.cpu = first_allowed_cpu();
 
   int joints = 0;
   config::ConfigError cerr;
@@ -199,6 +224,7 @@ int main(int argc, char** argv) {
   lc.period_ns = period_ns;
   lc.max_ticks = ticks;
   lc.first_release_delay_ns = period_ns;
+  lc.prepare_lead_ns = static_cast<std::uint64_t>(std::llround(opt.prepare_lead_us * 1e3));
   platform::PeriodicLoop loop(time, lc);
 
   const std::size_t allocations_before = loopbench::allocation_count();

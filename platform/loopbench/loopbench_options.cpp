@@ -15,14 +15,17 @@ using platform::parse_int;
 
 const char* loopbench_usage() {
   return "usage: boomrt-loopbench --seconds S [--rate HZ] [--rt] [--priority P] [--cpu N]\n"
-         "                        [--config FILE] [--no-cyclictest] [--json]\n"
+         "                        [--prepare-lead-us US] [--config FILE] [--no-cyclictest] [--json]\n"
          "  Runs the 1 kHz loop with the synthetic tick (RNE, wrenches, mass matrix, CAN\n"
          "  round trip over the in-process bus) for S seconds, right after cyclictest with\n"
          "  the same period and duration, and prints both side by side.\n"
          "  --seconds S      run time of each of the two runs, 0 < S <= 86400\n"
          "  --rate HZ        loop rate, 1..100000 (default 1000)\n"
          "  --rt             SCHED_FIFO (priority P, default 80) and mlockall for both\n"
-         "  --cpu N          pin the loop and cyclictest to CPU N\n"
+         "  --cpu N          pin the loop and cyclictest to CPU N (default: the first CPU\n"
+         "                   this process may use, where cyclictest puts its thread)\n"
+         "  --prepare-lead-us US  wake US before each release, warm the tick up on a copy\n"
+         "                   of its state, spin to the release (default 0: off)\n"
          "  --config FILE    machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
          "  --no-cyclictest  skip the cyclictest run (\"cyclictest\": null)\n"
          "  --json           one JSON object on stdout instead of the table\n";
@@ -78,6 +81,13 @@ ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOp
         error = std::string("--cpu: '") + v + "' is not a CPU number in 0..1023";
         return ParseOutcome::kError;
       }
+    } else if (std::strcmp(arg, "--prepare-lead-us") == 0) {
+      const char* v = value_of("--prepare-lead-us");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_double(v, out.prepare_lead_us) || !(out.prepare_lead_us >= 0) || out.prepare_lead_us > 1e6) {
+        error = std::string("--prepare-lead-us: '") + v + "' is not a time in us in [0, 1e6]";
+        return ParseOutcome::kError;
+      }
     } else if (std::strcmp(arg, "--config") == 0) {
       const char* v = value_of("--config");
       if (v == nullptr) return ParseOutcome::kError;
@@ -89,6 +99,10 @@ ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOp
   }
   if (!have_seconds) {
     error = "--seconds S is required";
+    return ParseOutcome::kError;
+  }
+  if (out.prepare_lead_us * 1e-6 * out.rate_hz >= 1.0) {
+    error = "--prepare-lead-us must be shorter than the period (1 / --rate)";
     return ParseOutcome::kError;
   }
   const double ticks = out.seconds * out.rate_hz;

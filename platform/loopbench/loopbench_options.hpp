@@ -11,7 +11,8 @@ struct LoopbenchOptions {
   bool rt = false;           // SCHED_FIFO + mlockall for the loop, -p/-m for cyclictest
   bool json = false;
   int priority = 80;         // SCHED_FIFO 1..99 with --rt
-  int cpu = -1;              // pin the loop and cyclictest to this CPU
+  int cpu = -1;              // pin the loop and cyclictest to this CPU (-1: the first CPU allowed)
+  double prepare_lead_us = 0;  // LoopConfig::prepare_lead_ns in us; 0: off, < the period
   bool run_cyclictest = true;
   std::string config_path;   // the machine file (default: the source tree's config/f450_boom.toml)
 };

@@ -77,6 +77,12 @@ void SyntheticTick::trajectory(double t_s, VecN<double, kJoints>& q) const noexc
   }
 }
 
+void SyntheticTick::prepare(std::uint64_t release_us) noexcept {
+  if (!node_configured_) return;
+  shadow_ = node_;
+  shadow_.step(release_us, 0, shadow_tx_);
+}
+
 void SyntheticTick::on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept {
   static_cast<void>(now_us);
   pending_overruns_ += skipped_deadlines;  // the ECU's fault machine sees them, as in boomrt-ecu

@@ -49,6 +49,10 @@ class SyntheticTick final : public platform::Tick {
   bool init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error);
 
   platform::TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept override;
+  // Warm-up before the release (LoopConfig::prepare_lead_ns): a copy of the ECU
+  // node runs this period's step on the last input, so the real step finds its
+  // code, data and branch history warm; the node itself is not touched.
+  void prepare(std::uint64_t release_us) noexcept override;
   void on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept override;
 
   const SyntheticTickCounters& counters() const noexcept { return counters_; }
@@ -64,6 +68,8 @@ class SyntheticTick final : public platform::Tick {
   ecu::ExecutiveConfig<double, kJoints> config_{};
   Node node_{};
   Node::TxFrames tx_{};
+  Node shadow_{};  // prepare()'s copy
+  Node::TxFrames shadow_tx_{};
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
 

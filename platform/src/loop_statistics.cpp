@@ -9,17 +9,18 @@ void LoopStatistics::reset(std::uint64_t period_ns) noexcept {
   ticks_ = overruns_ = overrun_ticks_ = max_skipped_ = early_wakeups_ = 0;
   degraded_ = failed_ = sleep_interruptions_ = 0;
   worst_latency_tick_ = worst_latency_ns_ = worst_compute_tick_ = worst_compute_ns_ = 0;
+  prepares_ = late_prepares_ = prepare_total_ns_ = prepare_max_ns_ = 0;
 }
 
-void LoopStatistics::record_tick(std::uint64_t release_ns, std::uint64_t wake_ns, std::uint64_t end_ns,
-                                 std::uint32_t skipped, TickStatus status) noexcept {
+void LoopStatistics::record_tick(std::uint64_t sleep_target_ns, std::uint64_t wake_ns, std::uint64_t start_ns,
+                                 std::uint64_t end_ns, std::uint32_t skipped, TickStatus status) noexcept {
   std::uint64_t latency_ns = 0;
-  if (wake_ns >= release_ns) {
-    latency_ns = wake_ns - release_ns;
+  if (wake_ns >= sleep_target_ns) {
+    latency_ns = wake_ns - sleep_target_ns;
   } else {
     ++early_wakeups_;
   }
-  const std::uint64_t compute_ns = end_ns >= wake_ns ? end_ns - wake_ns : 0;
+  const std::uint64_t compute_ns = end_ns >= start_ns ? end_ns - start_ns : 0;
   wake_latency_.record(latency_ns);
   compute_.record(compute_ns);
   if (latency_ns > worst_latency_ns_ || ticks_ == 0) {
@@ -53,6 +54,10 @@ LoopStatsSnapshot LoopStatistics::snapshot() const noexcept {
   s.sleep_interruptions = sleep_interruptions_;
   s.worst_latency_tick = worst_latency_tick_;
   s.worst_compute_tick = worst_compute_tick_;
+  s.prepares = prepares_;
+  s.late_prepares = late_prepares_;
+  s.prepare_mean_us = prepares_ > 0 ? 1e-3 * static_cast<double>(prepare_total_ns_) / static_cast<double>(prepares_) : 0;
+  s.prepare_max_us = 1e-3 * static_cast<double>(prepare_max_ns_);
   s.wake_latency = wake_latency_.summary_us();
   s.compute = compute_.summary_us();
   return s;

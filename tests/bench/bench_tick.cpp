@@ -4,9 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 
 #include "boom_bench_states.hpp"
 #include "boomrt/ecu/executive.hpp"
+#include "ecu_node_bench.hpp"
 
 namespace boomrt::bench {
 namespace {
@@ -36,6 +38,20 @@ void BM_boomrt_tick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_boomrt_tick);
+
+// The ECU's whole tick as boomrt-ecu and boomrt-loopbench run it: the 3 joint-position
+// frames in (decode, CRC-8, alive counter) -> the executive's tick -> the joint
+// commands encoded, plus the rate-divided telemetry (100 Hz, 10 Hz).
+void BM_boomrt_ecu_node_tick(benchmark::State& state) {
+  const auto bench = std::make_unique<EcuNodeBench>(1);
+  std::uint64_t k = 0;
+  for (; k < 100; ++k) bench->tick(k);  // INIT -> RUN
+  for (auto _ : state) {
+    bench->tick(k++);
+    benchmark::DoNotOptimize(bench->tx().frames[0]);
+  }
+}
+BENCHMARK(BM_boomrt_ecu_node_tick);
 
 }  // namespace
 }  // namespace boomrt::bench

@@ -30,6 +30,12 @@ class FakeTimeSource final : public platform::TimeSource {
     return platform::SleepStatus::kOk;
   }
 
+  // A busy-wait takes no time of its own on the fake clock: it jumps to the target.
+  void spin_until_ns(std::uint64_t wake_ns) noexcept override {
+    ++spins_;
+    if (wake_ns > now_ns_) now_ns_ = wake_ns;
+  }
+
   void advance(std::uint64_t ns) noexcept { now_ns_ += ns; }
   void set_now(std::uint64_t ns) noexcept { now_ns_ = ns; }
   void set_latency(std::uint64_t ns) noexcept { latency_ns_ = ns; }
@@ -37,6 +43,7 @@ class FakeTimeSource final : public platform::TimeSource {
   void interrupt_next_sleeps(unsigned n) noexcept { interrupt_next_ = n; }
 
   std::size_t sleeps() const noexcept { return sleeps_; }
+  std::size_t spins() const noexcept { return spins_; }
   std::uint64_t sleep_target(std::size_t i) const noexcept { return targets_[i]; }
 
  private:
@@ -46,6 +53,7 @@ class FakeTimeSource final : public platform::TimeSource {
   unsigned interrupt_next_ = 0;
   std::array<std::uint64_t, kRecorded> targets_{};
   std::size_t sleeps_ = 0;
+  std::size_t spins_ = 0;
 };
 
 }  // namespace boomrt::test

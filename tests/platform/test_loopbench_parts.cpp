@@ -31,6 +31,10 @@ TEST(LoopbenchOptions, ValidArguments) {
   ASSERT_EQ(parse({"--seconds", "1"}, o, err), ParseOutcome::kRun);
   EXPECT_DOUBLE_EQ(o.rate_hz, 1000);
   EXPECT_FALSE(o.rt);
+  EXPECT_EQ(o.cpu, -1);  // the tool picks the first allowed CPU for both runs
+  EXPECT_DOUBLE_EQ(o.prepare_lead_us, 0);
+  ASSERT_EQ(parse({"--seconds", "1", "--prepare-lead-us", "50"}, o, err), ParseOutcome::kRun) << err;
+  EXPECT_DOUBLE_EQ(o.prepare_lead_us, 50);
   EXPECT_EQ(parse({"--help"}, o, err), ParseOutcome::kHelp);
 }
 
@@ -50,6 +54,9 @@ TEST(LoopbenchOptions, BadArgumentsAreErrorsWithAMessage) {
       {"--seconds", "1", "--cpu", "-1"},
       {"--seconds", "1", "--bogus"},
       {"--seconds", "0.0001", "--rate", "1"},  // less than one tick
+      {"--seconds", "1", "--prepare-lead-us", "-5"},
+      {"--seconds", "1", "--prepare-lead-us", "1000"},  // a whole 1 kHz period
+      {"--seconds", "1", "--rate", "2000", "--prepare-lead-us", "600"},
   };
   for (const auto& args : bad) {
     LoopbenchOptions o;
@@ -86,8 +93,9 @@ TEST(Cyclictest, HistogramPercentilesByNearestRank) {
   EXPECT_DOUBLE_EQ(r.latency.min_us, 5);
   EXPECT_DOUBLE_EQ(r.latency.mean_us, 8);
   EXPECT_DOUBLE_EQ(r.latency.max_us, 15000);
-  EXPECT_DOUBLE_EQ(r.latency.p50_us, 5);     // rank 50: the last of the 50 at 5 us
-  EXPECT_DOUBLE_EQ(r.latency.p99_us, 9);     // rank 99: 50 + 30 + 15 + 4
+  // Bucket midpoints: cyclictest truncates to whole microseconds.
+  EXPECT_DOUBLE_EQ(r.latency.p50_us, 5.5);   // rank 50: the last of the 50 in [5, 6) us
+  EXPECT_DOUBLE_EQ(r.latency.p99_us, 9.5);   // rank 99: 50 + 30 + 15 + 4
   EXPECT_DOUBLE_EQ(r.latency.p999_us, 15000);  // rank 100 is the overflow: read as max
 }
 

@@ -30,6 +30,11 @@ class ScriptedTick final : public Tick {
     time_.advance(c);
     return s;
   }
+  void prepare(std::uint64_t release_us) noexcept override {
+    if (prepares < kMax) prepare_release_us[prepares] = release_us;
+    ++prepares;
+    time_.advance(prepare_ns);
+  }
   void on_overrun(std::uint32_t skipped, std::uint64_t now_us) noexcept override {
     ++overrun_calls;
     last_skipped = skipped;
@@ -42,6 +47,9 @@ class ScriptedTick final : public Tick {
   std::array<std::uint64_t, kMax> now_us_{};
   std::array<std::uint64_t, kMax> deadline_us_{};
   std::size_t n_ = 0;
+  std::uint64_t prepare_ns = 0;
+  std::array<std::uint64_t, kMax> prepare_release_us{};
+  std::size_t prepares = 0;
   int overrun_calls = 0;
   std::uint32_t last_skipped = 0;
   std::uint64_t last_overrun_us = 0;
@@ -118,6 +126,65 @@ TEST(PeriodicLoop, LateWakeThatRunsPastTheDeadlineSkipsOne) {
   EXPECT_EQ(s.overruns, 1U);
   EXPECT_DOUBLE_EQ(s.wake_latency.max_us, 1500.0);
   EXPECT_EQ(s.worst_latency_tick, 0U);
+}
+
+TEST(PeriodicLoop, PrepareAheadWakesEarlyAndStartsTheTickAtTheRelease) {
+  test::FakeTimeSource time;
+  time.set_latency(20'000);  // every wake 20 us after the sleep's target
+  ScriptedTick tick(time);
+  tick.prepare_ns = 30'000;
+  LoopConfig c = config(4);
+  c.prepare_lead_ns = 100'000;
+  PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(loop.run(tick, stop), LoopExit::kTickLimit);
+  ASSERT_EQ(tick.prepares, 4U);
+  EXPECT_EQ(time.spins(), 4U);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(time.sleep_target(k), (k + 1) * kMs - 100'000);  // 100 us before the release
+    EXPECT_EQ(tick.prepare_release_us[k], (k + 1) * 1000);
+    EXPECT_EQ(tick.now_us_[k], (k + 1) * 1000);              // the tick starts on the release
+    EXPECT_EQ(tick.deadline_us_[k], (k + 2) * 1000);         // the deadlines stay on the grid
+  }
+  const LoopStatsSnapshot s = loop.statistics().snapshot();
+  EXPECT_EQ(s.prepares, 4U);
+  EXPECT_EQ(s.late_prepares, 0U);
+  EXPECT_DOUBLE_EQ(s.prepare_max_us, 30.0);
+  EXPECT_DOUBLE_EQ(s.prepare_mean_us, 30.0);
+  EXPECT_DOUBLE_EQ(s.wake_latency.max_us, 20.0);  // against the sleep's target, as cyclictest
+  EXPECT_DOUBLE_EQ(s.compute.max_us, 100.0);      // from the release, not from the early wake
+  EXPECT_EQ(s.overruns, 0U);
+}
+
+TEST(PeriodicLoop, PrepareAheadIsSkippedWhenTheWakeIsPastTheRelease) {
+  test::FakeTimeSource time;
+  ScriptedTick tick(time);
+  tick.default_compute_ns = kMs;  // with a 150 us late start, tick 0 ends 50 us past its deadline
+  LoopConfig c = config(2);
+  c.prepare_lead_ns = 100'000;
+  PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  time.set_next_latency(250'000);  // tick 0: woke 150 us after its 1 ms release
+  ASSERT_EQ(loop.run(tick, stop), LoopExit::kTickLimit);
+  EXPECT_EQ(tick.now_us_[0], 1150U);  // run at once, no prepare
+  EXPECT_EQ(tick.prepares, 1U);       // tick 1 only
+  const LoopStatsSnapshot s = loop.statistics().snapshot();
+  EXPECT_EQ(s.late_prepares, 1U);
+  EXPECT_EQ(s.overruns, 1U);                         // 2 ms skipped: counted, not caught up
+  EXPECT_EQ(time.sleep_target(1), 3 * kMs - 100'000);  // the next release is 3 ms, on the grid
+  EXPECT_EQ(tick.now_us_[1], 3000U);
+}
+
+TEST(PeriodicLoop, PrepareLeadOfAWholePeriodIsIgnored) {
+  test::FakeTimeSource time;
+  ScriptedTick tick(time);
+  LoopConfig c = config(2);
+  c.prepare_lead_ns = kMs;
+  PeriodicLoop loop(time, c);
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(loop.run(tick, stop), LoopExit::kTickLimit);
+  EXPECT_EQ(tick.prepares, 0U);
+  EXPECT_EQ(time.sleep_target(0), kMs);
 }
 
 TEST(PeriodicLoop, StatusesAreCountedAndStopEndsTheLoop) {

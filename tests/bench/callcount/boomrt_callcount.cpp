@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 
 #include "boom_bench_states.hpp"
 
 #include <cmath>
 
 #include "boomrt/ecu/executive.hpp"
+#include "ecu_node_bench.hpp"
 
 #if BOOMRT_HAVE_KDL
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -114,6 +116,21 @@ void run_tick_a(long k) { run_tick(k, 0); }
 void run_tick_b(long k) { run_tick(k, 1); }
 void run_tick_c(long k) { run_tick(k, 2); }
 
+// The ECU's whole tick (joint-position frames in -> EcuNode step -> frames out) over
+// the same three input sets. The telemetry is rate-divided (100 Hz, 10 Hz): over a
+// difference of a multiple of 100 ticks it adds the same share to every tick.
+void run_ecu_node(long k_calls, int set) {
+  const auto bench = std::make_unique<EcuNodeBench>(set);
+  const long warmup = 100;  // INIT -> RUN, in both runs
+  for (long k = 0; k < warmup + k_calls; ++k) {
+    bench->tick(static_cast<std::uint64_t>(k));
+    g_sink = g_sink + static_cast<double>(bench->tx().count) + static_cast<double>(bench->tx().frames[0].data[2]);
+  }
+}
+void run_ecu_node_a(long k) { run_ecu_node(k, 0); }
+void run_ecu_node_b(long k) { run_ecu_node(k, 1); }
+void run_ecu_node_c(long k) { run_ecu_node(k, 2); }
+
 struct Entry {
   const char* name;
   void (*run)(long);
@@ -126,6 +143,9 @@ const Entry kEntries[] = {
     {"tick_a", run_tick_a},
     {"tick_b", run_tick_b},
     {"tick_c", run_tick_c},
+    {"ecu_node_a", run_ecu_node_a},
+    {"ecu_node_b", run_ecu_node_b},
+    {"ecu_node_c", run_ecu_node_c},
 #if BOOMRT_HAVE_KDL
     {"kdl_rnea", run_kdl_rnea},
 #endif

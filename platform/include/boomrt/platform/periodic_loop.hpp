@@ -19,6 +19,12 @@ struct LoopConfig {
   // The first release is this long after run() is called (one period by default),
   // so the set-up's page faults and cache misses are not charged to tick 0.
   std::uint64_t first_release_delay_ns = 1'000'000;
+  // Prepare ahead (default 0: off): sleep to this long before each release, call
+  // Tick::prepare(), then spin on the clock to the release and run the tick there.
+  // The releases and deadlines stay on the grid (next += period); the tick's
+  // compute time is measured from the release. Costs the prepare plus the spin in
+  // CPU time every period. Must be < period_ns (else it is ignored).
+  std::uint64_t prepare_lead_ns = 0;
 };
 
 enum class LoopExit : std::uint8_t {

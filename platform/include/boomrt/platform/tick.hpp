@@ -26,6 +26,14 @@ class Tick {
   // release). Must not block, allocate or throw.
   virtual TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept = 0;
 
+  // With LoopConfig::prepare_lead_ns > 0: called that long before each release,
+  // to bring the tick's code and data into the caches (and the branch predictors
+  // up to date) after the sleep, so that the tick itself starts warm at the
+  // release. Must not change what the next tick computes (work on a copy), block,
+  // allocate or throw. Skipped when the loop woke at or after the release.
+  // Default: nothing.
+  virtual void prepare(std::uint64_t release_us) noexcept { static_cast<void>(release_us); }
+
   // Called after a tick that ended past its deadline, with the number of releases
   // the loop skipped to get back on its grid (>= 1). Lets an executive feed its
   // fault monitor (k overruns in a window -> FAULT). Default: nothing.

@@ -22,6 +22,12 @@ class TimeSource {
   virtual std::uint64_t now_ns() noexcept = 0;
   // Sleeps until the absolute time wake_ns (returns at once when it has passed).
   virtual SleepStatus sleep_until_ns(std::uint64_t wake_ns) noexcept = 0;
+  // Busy-waits until the absolute time wake_ns (for the last microseconds before a
+  // release, after Tick::prepare()); a fake clock jumps instead.
+  virtual void spin_until_ns(std::uint64_t wake_ns) noexcept {
+    while (now_ns() < wake_ns) {
+    }
+  }
 
  protected:
   TimeSource() = default;
