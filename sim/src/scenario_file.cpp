@@ -19,99 +19,77 @@
 //   joint = 1                       # optional, 1-based (angle-jump)
 //   magnitude = 0.0                 # optional (angle-jump [rad|m], counter-jump [counts], flood [frames])
 #include <cmath>
-#include <initializer_list>
 #include <string_view>
 
-#include <toml++/toml.h>
-
+#include "boomrt/config/toml_reader.hpp"
 #include "scenario.hpp"
 
 namespace boomrt::cli {
 namespace {
 
-class ScenarioReader {
- public:
-  ScenarioReader(const std::string& file, config::ConfigError& err) : file_(file), err_(err) {}
+using config::TomlReader;
 
-  bool fail(const toml::node* n, const std::string& path, const std::string& message) {
-    err_.file = file_;
-    err_.line = n != nullptr ? static_cast<int>(n->source().begin.line) : 0;
-    err_.key_path = path;
-    err_.message = message;
-    return false;
+// The scenario file words its type errors "must be a number" where the machine file
+// says "expected a number, got a string"; scripts match both, so each keeps its own.
+
+// A finite number (integer or float). `required` false leaves `out` as it is when absent.
+bool number(TomlReader& r, const toml::table& t, const std::string& path, std::string_view key, bool required,
+            double& out) {
+  const toml::node* n = nullptr;
+  if (!r.member(t, config::toml_line(t), path, key, required, n)) return false;
+  if (n == nullptr) return true;
+  switch (config::to_number(*n, out)) {
+    case config::NumberStatus::kOk: return true;
+    case config::NumberStatus::kNotFinite: return r.fail(n, config::key_path(path, key), "must be a finite number");
+    case config::NumberStatus::kNotANumber: break;
   }
+  return r.fail(n, config::key_path(path, key), "must be a number");
+}
 
-  bool only_keys(const toml::table& t, const std::string& prefix, std::initializer_list<std::string_view> allowed) {
-    for (const auto& [key, node] : t) {
-      bool known = false;
-      std::string list;
-      for (std::string_view a : allowed) {
-        known = known || key.str() == a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
-      }
-      if (!known) return fail(&node, prefix + std::string(key.str()), "unknown key (allowed here: " + list + ")");
-    }
-    return true;
-  }
+bool text(TomlReader& r, const toml::table& t, const std::string& path, std::string_view key, bool required,
+          std::string& out) {
+  const toml::node* n = nullptr;
+  if (!r.member(t, config::toml_line(t), path, key, required, n)) return false;
+  if (n == nullptr) return true;
+  if (!n->is_string()) return r.fail(n, config::key_path(path, key), "must be a string");
+  out = n->as_string()->get();
+  return true;
+}
 
-  // A finite number (integer or float). `required` false leaves `out` as it is when absent.
-  bool number(const toml::table& t, const std::string& prefix, const char* key, bool required, double& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return required ? fail(&t, prefix + key, "missing key") : true;
-    if (const auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
-      if (!std::isfinite(*v)) return fail(n, prefix + key, "must be a finite number");
-      out = *v;
-      return true;
-    }
-    return fail(n, prefix + key, "must be a number");
-  }
-
-  bool text(const toml::table& t, const std::string& prefix, const char* key, bool required, std::string& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return required ? fail(&t, prefix + key, "missing key") : true;
-    if (!n->is_string()) return fail(n, prefix + key, "must be a string");
-    out = *n->value<std::string>();
-    return true;
-  }
-
-  bool vector(const toml::table& t, const std::string& prefix, const char* key, int joints, std::vector<double>& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return fail(&t, prefix + key, "missing key");
-    const toml::array* a = n->as_array();
-    if (a == nullptr) return fail(n, prefix + key, "must be an array of " + std::to_string(joints) + " numbers");
-    if (a->size() != static_cast<std::size_t>(joints)) {
-      return fail(n, prefix + key,
+// One finite number per joint.
+bool joint_vector(TomlReader& r, const toml::table& t, const std::string& path, std::string_view key, int joints,
+                  std::vector<double>& out) {
+  const toml::node* n = nullptr;
+  if (!r.member(t, config::toml_line(t), path, key, true, n)) return false;
+  const std::string at = config::key_path(path, key);
+  const toml::array* a = n->as_array();
+  if (a == nullptr) return r.fail(n, at, "must be an array of " + std::to_string(joints) + " numbers");
+  if (a->size() != static_cast<std::size_t>(joints)) {
+    return r.fail(n, at,
                   "has " + std::to_string(a->size()) + " entries; the machine has " + std::to_string(joints) +
                       " joints");
-    }
-    out.clear();
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const toml::node& e = *a->get(i);
-      const auto v = e.value<double>();
-      if (!v || !(e.is_floating_point() || e.is_integer()) || !std::isfinite(*v)) {
-        return fail(&e, prefix + key + "[" + std::to_string(i) + "]", "must be a finite number");
-      }
-      out.push_back(*v);
-    }
-    return true;
   }
-
-  const toml::array* table_array(const toml::table& t, const char* key, bool& ok) {
-    ok = true;
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return nullptr;
-    const toml::array* a = n->as_array();
-    if (a == nullptr || !a->is_array_of_tables()) {
-      ok = fail(n, key, std::string("must be an array of tables ([[") + key + "]])");
-      return nullptr;
+  out.assign(a->size(), 0.0);
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    if (config::to_number((*a)[i], out[i]) != config::NumberStatus::kOk) {
+      return r.fail(&(*a)[i], at + "[" + std::to_string(i) + "]", "must be a finite number");
     }
-    return a;
   }
+  return true;
+}
 
- private:
-  std::string file_;
-  config::ConfigError& err_;
-};
+// [[key]] tables; nullptr when absent or (ok false) not an array of tables.
+const toml::array* table_array(TomlReader& r, const toml::table& t, const char* key, bool& ok) {
+  ok = true;
+  const toml::node* n = t.get(key);
+  if (n == nullptr) return nullptr;
+  const toml::array* a = n->as_array();
+  if (a == nullptr || !a->is_array_of_tables()) {
+    ok = r.fail(n, key, std::string("must be an array of tables ([[") + key + "]])");
+    return nullptr;
+  }
+  return a;
+}
 
 bool is_fault_name(const std::string& k) {
   for (const char* n : {"sensor-silence", "frozen-counter", "counter-jump", "crc-corruption", "angle-jump",
@@ -126,16 +104,8 @@ bool is_fault_name(const std::string& k) {
 bool load_scenario_file(const std::string& path, int joints, Scenario& out, config::ConfigError& err) {
   out = Scenario{};
   toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    err.file = path;
-    err.line = static_cast<int>(e.source().begin.line);
-    err.key_path.clear();
-    err.message = std::string("TOML syntax error: ") + std::string(e.description());
-    return false;
-  }
-  ScenarioReader r(path, err);
+  if (!config::parse_toml_file(path, root, err)) return false;
+  TomlReader r(path, err);
   if (!r.only_keys(root, "", {"name", "description", "duration", "controller", "start", "payload", "slope_roll",
                               "slope_pitch", "setpoint", "fault"})) {
     return false;
@@ -147,11 +117,11 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
   }
   std::string controller;
   double payload = -1;
-  if (!r.text(root, "", "name", false, out.name) || !r.text(root, "", "description", false, out.description) ||
-      !r.number(root, "", "duration", true, out.duration_s) || !r.text(root, "", "controller", false, controller) ||
-      !r.vector(root, "", "start", joints, out.start_q) || !r.number(root, "", "payload", false, payload) ||
-      !r.number(root, "", "slope_roll", false, out.slope_roll_rad) ||
-      !r.number(root, "", "slope_pitch", false, out.slope_pitch_rad)) {
+  if (!text(r, root, "", "name", false, out.name) || !text(r, root, "", "description", false, out.description) ||
+      !number(r, root, "", "duration", true, out.duration_s) || !text(r, root, "", "controller", false, controller) ||
+      !joint_vector(r, root, "", "start", joints, out.start_q) || !number(r, root, "", "payload", false, payload) ||
+      !number(r, root, "", "slope_roll", false, out.slope_roll_rad) ||
+      !number(r, root, "", "slope_pitch", false, out.slope_pitch_rad)) {
     return false;
   }
   if (!(out.duration_s > 0) || out.duration_s > 3600) {
@@ -172,46 +142,47 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
     if (std::fabs(v) > 0.25) return r.fail(root.get(key), key, "must be within +-0.25 rad (the small-angle truck)");
   }
   bool ok = true;
-  if (const toml::array* sps = r.table_array(root, "setpoint", ok)) {
+  if (const toml::array* sps = table_array(r, root, "setpoint", ok)) {
     for (std::size_t k = 0; k < sps->size(); ++k) {
       const toml::table& t = *sps->get(k)->as_table();
-      const std::string prefix = "setpoint[" + std::to_string(k) + "].";
+      const std::string table_path = "setpoint[" + std::to_string(k) + "]";
       ScenarioSetPoint p;
-      if (!r.only_keys(t, prefix, {"time", "q", "move_time"}) || !r.number(t, prefix, "time", true, p.time_s) ||
-          !r.vector(t, prefix, "q", joints, p.q) || !r.number(t, prefix, "move_time", false, p.move_time_s)) {
+      if (!r.only_keys(t, table_path, {"time", "q", "move_time"}) ||
+          !number(r, t, table_path, "time", true, p.time_s) || !joint_vector(r, t, table_path, "q", joints, p.q) ||
+          !number(r, t, table_path, "move_time", false, p.move_time_s)) {
         return false;
       }
       if (p.time_s < 0 || (!out.set_points.empty() && p.time_s < out.set_points.back().time_s)) {
-        return r.fail(t.get("time"), prefix + "time", "must be >= 0 and not before the previous set point");
+        return r.fail(t.get("time"), table_path + ".time", "must be >= 0 and not before the previous set point");
       }
-      if (p.move_time_s < 0) return r.fail(t.get("move_time"), prefix + "move_time", "must be >= 0");
+      if (p.move_time_s < 0) return r.fail(t.get("move_time"), table_path + ".move_time", "must be >= 0");
       out.set_points.push_back(p);
     }
   }
   if (!ok) return false;
-  if (const toml::array* faults = r.table_array(root, "fault", ok)) {
+  if (const toml::array* faults = table_array(r, root, "fault", ok)) {
     for (std::size_t k = 0; k < faults->size(); ++k) {
       const toml::table& t = *faults->get(k)->as_table();
-      const std::string prefix = "fault[" + std::to_string(k) + "].";
+      const std::string table_path = "fault[" + std::to_string(k) + "]";
       ScenarioFault f;
       double joint = 1;
-      if (!r.only_keys(t, prefix, {"kind", "start", "end", "joint", "magnitude"}) ||
-          !r.text(t, prefix, "kind", true, f.kind) || !r.number(t, prefix, "start", true, f.start_s) ||
-          !r.number(t, prefix, "end", true, f.end_s) || !r.number(t, prefix, "joint", false, joint) ||
-          !r.number(t, prefix, "magnitude", false, f.magnitude)) {
+      if (!r.only_keys(t, table_path, {"kind", "start", "end", "joint", "magnitude"}) ||
+          !text(r, t, table_path, "kind", true, f.kind) || !number(r, t, table_path, "start", true, f.start_s) ||
+          !number(r, t, table_path, "end", true, f.end_s) || !number(r, t, table_path, "joint", false, joint) ||
+          !number(r, t, table_path, "magnitude", false, f.magnitude)) {
         return false;
       }
       if (!is_fault_name(f.kind)) {
-        return r.fail(t.get("kind"), prefix + "kind",
+        return r.fail(t.get("kind"), table_path + ".kind",
                       "unknown fault '" + f.kind +
                           "' (sensor-silence, frozen-counter, counter-jump, crc-corruption, angle-jump, "
                           "command-flood, bus-down, ecu-stall)");
       }
       if (f.start_s < 0 || !(f.end_s > f.start_s)) {
-        return r.fail(t.get("end"), prefix + "end", "the fault must start at >= 0 s and end after it starts");
+        return r.fail(t.get("end"), table_path + ".end", "the fault must start at >= 0 s and end after it starts");
       }
       if (joint != std::floor(joint) || joint < 1 || joint > joints) {
-        return r.fail(t.get("joint"), prefix + "joint", "must be a joint number 1.." + std::to_string(joints));
+        return r.fail(t.get("joint"), table_path + ".joint", "must be a joint number 1.." + std::to_string(joints));
       }
       f.joint = static_cast<int>(joint) - 1;
       out.faults.push_back(f);

@@ -6,3 +6,11 @@ boomrt_add_gtest(boomrt_hal_tests
           test_message_filters.cpp
   LIBS boomrt::hal
   LABELS unit)
+
+# The configuration loaders: the shared TOML reader.
+if(TARGET boomrt_config)
+  boomrt_add_gtest(boomrt_config_tests
+    SOURCES test_toml_reader.cpp
+    LIBS boomrt::config PkgConfig::TOMLPP
+    LABELS unit)
+endif()

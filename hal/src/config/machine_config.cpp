@@ -6,34 +6,10 @@
 #include <sstream>
 #include <string_view>
 
-#include <toml++/toml.h>
+#include "boomrt/config/toml_reader.hpp"
 
 namespace boomrt::config {
 namespace {
-
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
-
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
-  }
-}
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
 
 // For messages about values a user typed: 6 significant digits (0.05, not 0.05000000000000001).
 std::string fmt_short(double v) {
@@ -42,162 +18,17 @@ std::string fmt_short(double v) {
   return s.str();
 }
 
-// Reads typed values out of toml++ nodes, recording the first error with its place.
-class Reader {
- public:
-  Reader(std::string file, ConfigError& err) : file_(std::move(file)), err_(err) {}
-
-  bool fail(int line, const std::string& path, const std::string& message) {
-    err_.file = file_;
-    err_.line = line;
-    err_.key_path = path;
-    err_.message = message;
-    return false;
-  }
-
-  // Every key of t must be one of `allowed`.
-  bool only_keys(const toml::table& t, const std::string& path,
-                 std::initializer_list<std::string_view> allowed) {
-    for (const auto& [key, node] : t) {
-      bool known = false;
-      for (std::string_view a : allowed) known = known || key.str() == a;
-      if (!known) {
-        std::string list;
-        for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        return fail(line_of(node), join(path, key.str()),
-                    "unknown key (allowed here: " + list + ")");
-      }
-    }
-    return true;
-  }
-
-  const toml::table* table(const toml::table& parent, int parent_line, const std::string& parent_path,
-                           std::string_view key, bool required) {
-    const toml::node* n = parent.get(key);
-    const std::string path = join(parent_path, key);
-    if (n == nullptr) {
-      if (required) fail(parent_line, path, "missing table");
-      return nullptr;
-    }
-    if (!n->is_table()) {
-      fail(line_of(*n), path, "expected a table, got " + type_name(*n));
-      return nullptr;
-    }
-    return n->as_table();
-  }
-
-  bool number(const toml::node& n, const std::string& path, double& out) {
-    if (n.is_integer()) {
-      out = static_cast<double>(n.as_integer()->get());
-      return true;
-    }
-    if (!n.is_floating_point()) {
-      return fail(line_of(n), path, "expected a number, got " + type_name(n));
-    }
-    out = n.as_floating_point()->get();
-    if (!std::isfinite(out)) return fail(line_of(n), path, "value is not finite (" + fmt(out) + ")");
-    return true;
-  }
-
-  // A required (or optional, keeping `out`) number member of t.
-  bool number(const toml::table& t, int table_line, const std::string& table_path,
-              std::string_view key, double& out, bool required = true) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) {
-      return required ? fail(table_line, join(table_path, key), "missing key") : true;
-    }
-    return number(*n, join(table_path, key), out);
-  }
-
-  bool positive(const toml::table& t, int table_line, const std::string& table_path,
-                std::string_view key, double& out) {
-    if (!number(t, table_line, table_path, key, out)) return false;
-    if (!(out > 0)) {
-      return fail(line_of(*t.get(key)), join(table_path, key), "must be positive (got " + fmt(out) + ")");
-    }
-    return true;
-  }
-
-  // A numeric array of exactly `want` entries, or (when want2 > 0) of want or want2.
-  bool numbers(const toml::table& t, int table_line, const std::string& table_path,
-               std::string_view key, double* out, std::size_t want, std::size_t& got,
-               std::size_t want2 = 0, bool required = true) {
-    const toml::node* n = t.get(key);
-    const std::string path = join(table_path, key);
-    got = 0;
-    if (n == nullptr) return required ? fail(table_line, path, "missing key") : true;
-    if (!n->is_array()) return fail(line_of(*n), path, "expected an array, got " + type_name(*n));
-    const toml::array& a = *n->as_array();
-    if (a.size() != want && (want2 == 0 || a.size() != want2)) {
-      std::string sizes = std::to_string(want) + (want2 ? " or " + std::to_string(want2) : "");
-      return fail(line_of(*n), path,
-                  "expected " + sizes + " numbers, got " + std::to_string(a.size()));
-    }
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (!number(a[i], path + "[" + std::to_string(i) + "]", out[i])) return false;
-    }
-    got = a.size();
-    return true;
-  }
-
-  bool vec3(const toml::table& t, int table_line, const std::string& table_path,
-            std::string_view key, Vec3<double>& out, bool required = true) {
-    double v[3] = {out.x(), out.y(), out.z()};
-    std::size_t got = 0;
-    if (!numbers(t, table_line, table_path, key, v, 3, got, 0, required)) return false;
-    if (got == 3) out = Vec3<double>(v[0], v[1], v[2]);
-    return true;
-  }
-
-  bool string(const toml::table& t, int table_line, const std::string& table_path,
-              std::string_view key, std::string& out) {
-    const toml::node* n = t.get(key);
-    const std::string path = join(table_path, key);
-    if (n == nullptr) return fail(table_line, path, "missing key");
-    if (!n->is_string()) return fail(line_of(*n), path, "expected a string, got " + type_name(*n));
-    out = n->as_string()->get();
-    return true;
-  }
-
-  bool boolean(const toml::table& t, std::string_view key, const std::string& table_path, bool& out) {
-    const toml::node* n = t.get(key);
-    if (n == nullptr) return true;  // optional: `out` keeps its default
-    if (!n->is_boolean()) return fail(line_of(*n), join(table_path, key), "expected true or false, got " + type_name(*n));
-    out = n->as_boolean()->get();
-    return true;
-  }
-
-  static std::string join(const std::string& a, std::string_view b) {
-    return a.empty() ? std::string(b) : a + "." + std::string(b);
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-  ConfigError& err_;
-};
-
-bool parse(const std::string& path, toml::table& out, ConfigError& err) {
-  try {
-    out = toml::parse_file(path);
-    return true;
-  } catch (const toml::parse_error& e) {
-    err.file = path;
-    err.line = static_cast<int>(e.source().begin.line);
-    err.key_path.clear();
-    err.message = std::string(e.description());
-    if (err.message.rfind("File could not be opened", 0) == 0 || err.line == 0) {
-      err.line = 0;
-      err.message = "cannot read file (" + std::string(e.description()) + ")";
-    } else {
-      err.message = "TOML syntax error: " + err.message;
-    }
-    return false;
-  }
+// Keeps `out` when an optional key is absent.
+bool vec3(TomlReader& r, const toml::table& t, int table_line, const std::string& table_path, std::string_view key,
+          Vec3<double>& out, bool required = true) {
+  double v[3] = {out.x(), out.y(), out.z()};
+  std::size_t got = 0;
+  if (!r.numbers(t, table_line, table_path, key, v, 3, got, 0, required)) return false;
+  if (got == 3) out = Vec3<double>(v[0], v[1], v[2]);
+  return true;
 }
 
-const toml::array* joints_array(Reader& r, const toml::table& root, const toml::table& boom,
+const toml::array* joints_array(TomlReader& r, const toml::table& root, const toml::table& boom,
                                 int boom_line) {
   const toml::node* n = boom.get("joints");
   if (n == nullptr) {
@@ -205,17 +36,17 @@ const toml::array* joints_array(Reader& r, const toml::table& root, const toml::
     return nullptr;
   }
   if (!n->is_array_of_tables()) {
-    r.fail(line_of(*n), "boom.joints", "expected [[boom.joints]] tables, got " + type_name(*n));
+    r.fail(n, "boom.joints", "expected [[boom.joints]] tables, got " + toml_type_name(*n));
     return nullptr;
   }
   (void)root;
   return n->as_array();
 }
 
-bool read_body(Reader& r, const toml::table& jt, int line, const std::string& path,
+bool read_body(TomlReader& r, const toml::table& jt, int line, const std::string& path,
                RigidBody<double>& body) {
   if (!r.positive(jt, line, path, "mass", body.mass_kg)) return false;
-  if (!r.vec3(jt, line, path, "com", body.com_m)) return false;
+  if (!vec3(r, jt, line, path, "com", body.com_m)) return false;
   double in[6] = {};
   std::size_t got = 0;
   if (!r.numbers(jt, line, path, "inertia", in, 3, got, 6)) return false;
@@ -229,12 +60,12 @@ bool read_body(Reader& r, const toml::table& jt, int line, const std::string& pa
   const ModelError e = check_body(body);
   if (e != ModelError::kOk) {
     const char* key = e == ModelError::kMassNotPositive ? "mass" : "inertia";
-    return r.fail(line_of(*jt.get(key)), Reader::join(path, key), to_string(e));
+    return r.fail(jt.get(key), key_path(path, key), to_string(e));
   }
   return true;
 }
 
-bool read_dh(Reader& r, const toml::table& t, int line, const std::string& path,
+bool read_dh(TomlReader& r, const toml::table& t, int line, const std::string& path,
              DhPlacement<double>& dh, bool all_required) {
   return r.number(t, line, path, "alpha", dh.alpha_rad, all_required) &&
          r.number(t, line, path, "a", dh.a_m, true) &&
@@ -243,8 +74,8 @@ bool read_dh(Reader& r, const toml::table& t, int line, const std::string& path,
 }
 
 template <int N>
-bool read_joint(Reader& r, const toml::table& jt, int index, MachineConfig<N>& out) {
-  const int line = line_of(jt);
+bool read_joint(TomlReader& r, const toml::table& jt, int index, MachineConfig<N>& out) {
+  const int line = toml_line(jt);
   const std::string path = "boom.joints[" + std::to_string(index) + "]";
   if (!r.only_keys(jt, path, {"name", "type", "alpha", "a", "d", "theta", "axis", "limits", "mass",
                               "com", "inertia"})) {
@@ -258,18 +89,18 @@ bool read_joint(Reader& r, const toml::table& jt, int index, MachineConfig<N>& o
   if (type == "revolute") {
     j.type = JointType::kRevolute;
     if (const toml::node* ax = jt.get("axis")) {
-      return r.fail(line_of(*ax), path + ".axis",
+      return r.fail(ax, path + ".axis",
                     "only prismatic joints take an axis (revolute joints turn about z)");
     }
   } else if (type == "prismatic") {
     j.type = JointType::kPrismatic;
     j.axis = Vec3<double>(0, 0, 1);
-    if (!r.vec3(jt, line, path, "axis", j.axis, false)) return false;
+    if (!vec3(r, jt, line, path, "axis", j.axis, false)) return false;
     if (!(j.axis.norm() > 1e-9)) {
-      return r.fail(line_of(*jt.get("axis")), path + ".axis", "prismatic axis has zero length");
+      return r.fail(jt.get("axis"), path + ".axis", "prismatic axis has zero length");
     }
   } else {
-    return r.fail(line_of(*jt.get("type")), path + ".type",
+    return r.fail(jt.get("type"), path + ".type",
                   "expected \"revolute\" or \"prismatic\", got \"" + type + "\"");
   }
   if (!read_dh(r, jt, line, path, j.dh, true)) return false;
@@ -277,58 +108,49 @@ bool read_joint(Reader& r, const toml::table& jt, int index, MachineConfig<N>& o
   std::size_t got = 0;
   if (!r.numbers(jt, line, path, "limits", lim, 2, got)) return false;
   if (lim[0] > lim[1]) {
-    return r.fail(line_of(*jt.get("limits")), path + ".limits",
-                  "min > max (" + fmt(lim[0]) + " > " + fmt(lim[1]) + ")");
+    return r.fail(jt.get("limits"), path + ".limits",
+                  "min > max (" + exact_text(lim[0]) + " > " + exact_text(lim[1]) + ")");
   }
   j.q_min = lim[0];
   j.q_max = lim[1];
   return read_body(r, jt, line, path, j.body);
 }
 
-bool non_negative(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
-                  double& out) {
-  if (!r.number(t, line, path, key, out)) return false;
-  if (out < 0) {
-    return r.fail(line_of(*t.get(key)), Reader::join(path, key), "must not be negative (got " + fmt(out) + ")");
-  }
-  return true;
-}
-
-bool read_axle(Reader& r, const toml::table& truck, int truck_line, const char* key,
+bool read_axle(TomlReader& r, const toml::table& truck, int truck_line, const char* key,
                truck::AxleParams<double>& axle) {
   const std::string path = std::string("truck.") + key;
   const toml::table* t = r.table(truck, truck_line, "truck", key, true);
   if (t == nullptr) return false;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   return r.only_keys(*t, path, {"track", "unsprung_mass", "spring_rate", "damping", "tire_rate",
                                 "tire_damping"}) &&
          r.positive(*t, line, path, "track", axle.track_m) &&
          r.positive(*t, line, path, "unsprung_mass", axle.unsprung_mass_kg) &&
          r.positive(*t, line, path, "spring_rate", axle.spring_rate_Npm) &&
-         non_negative(r, *t, line, path, "damping", axle.damping_Nspm) &&
+         r.non_negative(*t, line, path, "damping", axle.damping_Nspm) &&
          r.positive(*t, line, path, "tire_rate", axle.tire_rate_Npm) &&
-         non_negative(r, *t, line, path, "tire_damping", axle.tire_damping_Nspm);
+         r.non_negative(*t, line, path, "tire_damping", axle.tire_damping_Nspm);
 }
 
-bool read_stability(Reader& r, const toml::table& truck, int truck_line,
+bool read_stability(TomlReader& r, const toml::table& truck, int truck_line,
                     truck::StabilityThresholds<double>& thr) {
   const toml::table* t = r.table(truck, truck_line, "truck", "stability", false);
   if (t == nullptr) return true;  // the documented defaults of StabilityThresholds
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   const std::string path = "truck.stability";
   auto optional = [&](std::string_view key, double& out) {
-    return t->get(key) == nullptr || non_negative(r, *t, line, path, key, out);
+    return t->get(key) == nullptr || r.non_negative(*t, line, path, key, out);
   };
   return r.only_keys(*t, path, {"min_load_ratio", "min_cop_margin", "min_force_angle"}) &&
          optional("min_load_ratio", thr.min_load_ratio) && optional("min_cop_margin", thr.min_cop_margin_m) &&
          optional("min_force_angle", thr.min_force_angle_Nrad);
 }
 
-bool read_truck(Reader& r, const toml::table& root, truck::TruckParams<double>& truck,
+bool read_truck(TomlReader& r, const toml::table& root, truck::TruckParams<double>& truck,
                 truck::StabilityThresholds<double>& thr) {
   const toml::table* t = r.table(root, 1, "", "truck", true);
   if (t == nullptr) return false;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   if (!(r.only_keys(*t, "truck", {"sprung_mass", "cg_to_front_axle", "cg_to_rear_axle", "cg_height",
                                   "roll_inertia", "pitch_inertia", "front", "rear", "stability"}) &&
         r.positive(*t, line, "truck", "sprung_mass", truck.sprung_mass_kg) &&
@@ -357,7 +179,7 @@ bool read_truck(Reader& r, const toml::table& root, truck::TruckParams<double>& 
 
 // A per-joint array of numbers, each > 0 (optional: `out` kept when absent).
 template <int N>
-bool positive_per_joint(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+bool positive_per_joint(TomlReader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
                         std::array<double, N>& out) {
   if (t.get(key) == nullptr) return true;
   std::array<double, N> v = out;
@@ -366,72 +188,54 @@ bool positive_per_joint(Reader& r, const toml::table& t, int line, const std::st
   for (int i = 0; i < N; ++i) {
     const double x = v[static_cast<std::size_t>(i)];
     if (!(x > 0)) {
-      return r.fail(line_of(*t.get(key)), Reader::join(path, key) + "[" + std::to_string(i) + "]",
-                    "must be positive (got " + fmt(x) + ")");
+      return r.fail(t.get(key), key_path(path, key) + "[" + std::to_string(i) + "]",
+                    "must be positive (got " + exact_text(x) + ")");
     }
   }
   out = v;
   return true;
 }
 
-// An optional tick count, an integer in [1, max].
-bool ticks(Reader& r, const toml::table& t, const std::string& path, std::string_view key, std::uint32_t& out,
-           std::int64_t max = 100000000) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) return true;
-  if (!n->is_integer()) return r.fail(line_of(*n), Reader::join(path, key), "expected an integer (ticks), got " + type_name(*n));
-  const std::int64_t v = n->as_integer()->get();
-  if (v < 1 || v > max) {
-    return r.fail(line_of(*n), Reader::join(path, key),
-                  "must be an integer in [1, " + std::to_string(max) + "] (got " + std::to_string(v) + ")");
-  }
-  out = static_cast<std::uint32_t>(v);
-  return true;
-}
-
-bool optional_positive(Reader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+bool optional_positive(TomlReader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
                        double& out) {
   return t.get(key) == nullptr || r.positive(t, line, path, key, out);
 }
 
 template <int N>
-bool read_control_estimator(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+bool read_control_estimator(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "estimator", false);
   if (t == nullptr) return true;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   const std::string path = "control.estimator";
-  if (!r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects"}) ||
-      !positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) ||
-      !positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) ||
-      !ticks(r, *t, path, "max_rejects", c.estimator_max_rejects)) {
-    return false;
-  }
-  return true;
+  return r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects"}) &&
+         positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) &&
+         positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) &&
+         r.ticks(*t, path, "max_rejects", c.estimator_max_rejects);
 }
 
 template <int N>
-bool read_control_reference(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+bool read_control_reference(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "reference", false);
   if (t == nullptr) return true;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   const std::string path = "control.reference";
   return r.only_keys(*t, path, {"qd_max", "qdd_max"}) && positive_per_joint<N>(r, *t, line, path, "qd_max", c.qd_max) &&
          positive_per_joint<N>(r, *t, line, path, "qdd_max", c.qdd_max);
 }
 
 template <int N>
-bool read_control_envelope(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+bool read_control_envelope(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "envelope", false);
   if (t == nullptr) return true;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   const std::string path = "control.envelope";
   if (!r.only_keys(*t, path, {"warning_margin", "limit_margin", "lookahead"})) return false;
   if (t->get("warning_margin") && !r.number(*t, line, path, "warning_margin", c.warning_margin)) return false;
   if (t->get("limit_margin") && !r.number(*t, line, path, "limit_margin", c.limit_margin)) return false;
-  if (t->get("lookahead") && !non_negative(r, *t, line, path, "lookahead", c.lookahead)) return false;
+  if (t->get("lookahead") && !r.non_negative(*t, line, path, "lookahead", c.lookahead)) return false;
   if (!(c.warning_margin > c.limit_margin)) {
     const char* key = t->get("warning_margin") ? "warning_margin" : "limit_margin";
-    return r.fail(line_of(*t->get(key)), Reader::join(path, key),
+    return r.fail(t->get(key), key_path(path, key),
                   "warning_margin (" + fmt_short(c.warning_margin) + ") must exceed limit_margin (" +
                       fmt_short(c.limit_margin) +
                       ")");
@@ -440,21 +244,21 @@ bool read_control_envelope(Reader& r, const toml::table& control, int control_li
 }
 
 template <int N>
-bool read_control_fault(Reader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
+bool read_control_fault(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "fault", false);
   if (t == nullptr) return true;
   const std::string path = "control.fault";
   control::FaultConfig& f = c.fault;
   if (!(r.only_keys(*t, path, {"startup_timeout_ticks", "init_valid_ticks", "stale_after_ticks",
                                "recover_valid_ticks", "hold_max_ticks", "overrun_window_ticks", "overrun_limit"}) &&
-        ticks(r, *t, path, "startup_timeout_ticks", f.startup_timeout_ticks) &&
-        ticks(r, *t, path, "init_valid_ticks", f.init_valid_ticks) &&
-        ticks(r, *t, path, "stale_after_ticks", f.stale_after_ticks) &&
-        ticks(r, *t, path, "recover_valid_ticks", f.recover_valid_ticks) &&
-        ticks(r, *t, path, "hold_max_ticks", f.hold_max_ticks) &&
-        ticks(r, *t, path, "overrun_window_ticks", f.overrun_window_ticks,
+        r.ticks(*t, path, "startup_timeout_ticks", f.startup_timeout_ticks) &&
+        r.ticks(*t, path, "init_valid_ticks", f.init_valid_ticks) &&
+        r.ticks(*t, path, "stale_after_ticks", f.stale_after_ticks) &&
+        r.ticks(*t, path, "recover_valid_ticks", f.recover_valid_ticks) &&
+        r.ticks(*t, path, "hold_max_ticks", f.hold_max_ticks) &&
+        r.ticks(*t, path, "overrun_window_ticks", f.overrun_window_ticks,
               control::FaultMonitor::kMaxOverrunWindowTicks) &&
-        ticks(r, *t, path, "overrun_limit", f.overrun_limit))) {
+        r.ticks(*t, path, "overrun_limit", f.overrun_limit))) {
     return false;
   }
   // The state machine's own consistency rules, blamed on the key that breaks them.
@@ -466,25 +270,25 @@ bool read_control_fault(Reader& r, const toml::table& control, int control_line,
   if (t->get(key) == nullptr) key = e == control::FaultConfigError::kInitNotBeforeTimeout ? "startup_timeout_ticks"
                                                                                          : "overrun_window_ticks";
   const toml::node* n = t->get(key);
-  return r.fail(n ? line_of(*n) : line_of(*t), Reader::join(path, key), control::to_string(e));
+  return r.fail(n ? toml_line(*n) : toml_line(*t), key_path(path, key), control::to_string(e));
 }
 
 template <int N>
-bool read_control(Reader& r, const toml::table& root, MachineConfig<N>& cfg) {
+bool read_control(TomlReader& r, const toml::table& root, MachineConfig<N>& cfg) {
   ControlSection<N>& control = cfg.control;
   const toml::table* t = r.table(root, 1, "", "control", true);
   if (t == nullptr) return false;
-  const int line = line_of(*t);
+  const int line = toml_line(*t);
   if (!r.only_keys(*t, "control", {"law", "kp", "kd", "effort_max", "ct_natural_frequency",
                                    "compensate_truck_lean", "estimator", "reference", "envelope", "fault"})) {
     return false;
   }
-  if (!r.boolean(*t, "compensate_truck_lean", "control", control.compensate_truck_lean)) return false;
+  if (!r.boolean(*t, "control", "compensate_truck_lean", control.compensate_truck_lean)) return false;
   if (const toml::node* law = t->get("law")) {
     std::string name;
     if (!r.string(*t, line, "control", "law", name)) return false;
     if (!ecu::controller_kind_from(name.c_str(), control.law)) {
-      return r.fail(line_of(*law), "control.law",
+      return r.fail(law, "control.law",
                     "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"" + name + "\"");
     }
   }
@@ -495,7 +299,7 @@ bool read_control(Reader& r, const toml::table& root, MachineConfig<N>& cfg) {
     const auto k = static_cast<std::size_t>(i);
     if (control.kp[k] < 0 || control.kd[k] < 0) {
       const char* key = control.kp[k] < 0 ? "kp" : "kd";
-      return r.fail(line_of(*t->get(key)), "control." + std::string(key) + "[" + std::to_string(i) + "]",
+      return r.fail(t->get(key), "control." + std::string(key) + "[" + std::to_string(i) + "]",
                     "gains must not be negative");
     }
   }
@@ -515,11 +319,11 @@ bool read_control(Reader& r, const toml::table& root, MachineConfig<N>& cfg) {
 
 bool read_joint_count(const std::string& path, int& count, ConfigError& err) {
   toml::table root;
-  if (!parse(path, root, err)) return false;
-  Reader r(path, err);
+  if (!parse_toml_file(path, root, err)) return false;
+  TomlReader r(path, err);
   const toml::table* boom = r.table(root, 1, "", "boom", true);
   if (boom == nullptr) return false;
-  const toml::array* joints = joints_array(r, root, *boom, line_of(*boom));
+  const toml::array* joints = joints_array(r, root, *boom, toml_line(*boom));
   if (joints == nullptr) return false;
   count = static_cast<int>(joints->size());
   return true;
@@ -528,35 +332,35 @@ bool read_joint_count(const std::string& path, int& count, ConfigError& err) {
 template <int N>
 bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& err) {
   toml::table root;
-  if (!parse(path, root, err)) return false;
-  Reader r(path, err);
+  if (!parse_toml_file(path, root, err)) return false;
+  TomlReader r(path, err);
   MachineConfig<N> cfg;
   cfg.path = path;
   if (!r.only_keys(root, "", {"environment", "boom", "truck", "control"})) return false;
 
   if (const toml::table* env = r.table(root, 1, "", "environment", false)) {
     if (!r.only_keys(*env, "environment", {"gravity"})) return false;
-    if (!r.positive(*env, line_of(*env), "environment", "gravity", cfg.boom.gravity_mps2)) return false;
+    if (!r.positive(*env, toml_line(*env), "environment", "gravity", cfg.boom.gravity_mps2)) return false;
     cfg.truck.gravity_mps2 = cfg.boom.gravity_mps2;
   }
 
   const toml::table* boom = r.table(root, 1, "", "boom", true);
   if (boom == nullptr) return false;
-  const int boom_line = line_of(*boom);
+  const int boom_line = toml_line(*boom);
   if (!r.only_keys(*boom, "boom", {"mount", "joints", "tool", "payload"})) return false;
 
   const toml::table* mount = r.table(*boom, boom_line, "boom", "mount", true);
   if (mount == nullptr) return false;
   if (!r.only_keys(*mount, "boom.mount", {"position", "yaw"}) ||
-      !r.vec3(*mount, line_of(*mount), "boom.mount", "position", cfg.boom.mount.position_m) ||
-      !r.number(*mount, line_of(*mount), "boom.mount", "yaw", cfg.boom.mount.yaw_rad, false)) {
+      !vec3(r, *mount, toml_line(*mount), "boom.mount", "position", cfg.boom.mount.position_m) ||
+      !r.number(*mount, toml_line(*mount), "boom.mount", "yaw", cfg.boom.mount.yaw_rad, false)) {
     return false;
   }
 
   const toml::array* joints = joints_array(r, root, *boom, boom_line);
   if (joints == nullptr) return false;
   if (static_cast<int>(joints->size()) != N) {
-    return r.fail(line_of(*boom->get("joints")), "boom.joints",
+    return r.fail(boom->get("joints"), "boom.joints",
                   "this build expects " + std::to_string(N) + " joints, the file has " +
                       std::to_string(joints->size()));
   }
@@ -567,21 +371,21 @@ bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& e
   const toml::table* tool = r.table(*boom, boom_line, "boom", "tool", true);
   if (tool == nullptr) return false;
   if (!r.only_keys(*tool, "boom.tool", {"alpha", "a", "d", "theta"}) ||
-      !read_dh(r, *tool, line_of(*tool), "boom.tool", cfg.boom.tool, false)) {
+      !read_dh(r, *tool, toml_line(*tool), "boom.tool", cfg.boom.tool, false)) {
     return false;
   }
 
   const toml::table* payload = r.table(*boom, boom_line, "boom", "payload", true);
   if (payload == nullptr) return false;
-  const int pl_line = line_of(*payload);
+  const int pl_line = toml_line(*payload);
   if (!r.only_keys(*payload, "boom.payload", {"mass", "offset"}) ||
       !r.number(*payload, pl_line, "boom.payload", "mass", cfg.boom.payload.mass_kg) ||
-      !r.vec3(*payload, pl_line, "boom.payload", "offset", cfg.boom.payload.offset_m, false)) {
+      !vec3(r, *payload, pl_line, "boom.payload", "offset", cfg.boom.payload.offset_m, false)) {
     return false;
   }
   if (cfg.boom.payload.mass_kg < 0) {
-    return r.fail(line_of(*payload->get("mass")), "boom.payload.mass",
-                  "must not be negative (got " + fmt(cfg.boom.payload.mass_kg) + ")");
+    return r.fail(payload->get("mass"), "boom.payload.mass",
+                  "must not be negative (got " + exact_text(cfg.boom.payload.mass_kg) + ")");
   }
 
   if (!read_truck(r, root, cfg.truck, cfg.stability)) return false;
@@ -592,7 +396,7 @@ bool load_machine(const std::string& path, MachineConfig<N>& out, ConfigError& e
   const ModelStatus st = build_model(cfg.boom, model);
   if (!st.ok()) {
     const std::string where = st.joint >= 0 ? "boom.joints[" + std::to_string(st.joint) + "]" : "boom";
-    return r.fail(st.joint >= 0 ? line_of(*(*joints)[static_cast<std::size_t>(st.joint)].as_table())
+    return r.fail(st.joint >= 0 ? toml_line(*(*joints)[static_cast<std::size_t>(st.joint)].as_table())
                                 : boom_line,
                   where, to_string(st.error));
   }
