@@ -25,6 +25,12 @@ add_executable(boomrt-loopbench loopbench/loopbench_main.cpp loopbench/allocatio
 target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
 boomrt_strict(boomrt-loopbench)
 
+# boomrt-cpu-gaps: how often a SCHED_FIFO thread loses its CPU (interrupts, the
+# hypervisor): the floor under the loop's compute-time tail.
+add_executable(boomrt-cpu-gaps loopbench/cpu_gaps_main.cpp)
+target_link_libraries(boomrt-cpu-gaps PRIVATE boomrt_platform)
+boomrt_strict(boomrt-cpu-gaps)
+
 # boomrt-ecu: the ECU executable (platform + hal + core; no simulation code).
 # The ECU tick (read -> executive_step -> write) is a library so tests drive it
 # over the in-process bus.

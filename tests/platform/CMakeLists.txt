@@ -21,5 +21,6 @@ boomrt_add_gtest(boomrt_platform_tools_test SOURCES test_platform_tools.cpp LABE
 target_compile_definitions(boomrt_platform_tools_test PRIVATE
   BOOMRT_LOOPBENCH_EXE="$<TARGET_FILE:boomrt-loopbench>"
   BOOMRT_ECU_EXE="$<TARGET_FILE:boomrt-ecu>"
+  BOOMRT_CPU_GAPS_EXE="$<TARGET_FILE:boomrt-cpu-gaps>"
   BOOMRT_PLATFORM_LAUNCHER="${boomrt_platform_launcher}")
-add_dependencies(boomrt_platform_tools_test boomrt-loopbench boomrt-ecu)
+add_dependencies(boomrt_platform_tools_test boomrt-loopbench boomrt-ecu boomrt-cpu-gaps)

@@ -1,4 +1,4 @@
-// boomrt-loopbench and boomrt-ecu run as a user runs them: argument errors exit 2
+// boomrt-loopbench, boomrt-ecu and boomrt-cpu-gaps run as a user runs them: argument errors exit 2
 // with a message; a short real loopbench run prints JSON with every key (its
 // timing values are not asserted: the machines are noisy VMs).
 #include <gtest/gtest.h>
@@ -80,6 +80,32 @@ TEST(LoopbenchTool, NoCyclictestGivesNull) {
   ASSERT_TRUE(parse_json(r.out, j)) << r.out;
   EXPECT_EQ(j.at("cyclictest").type, Json::Type::kNull);
   EXPECT_EQ(j.at("ticks").number, 100.0);
+}
+
+TEST(LoopbenchTool, PrepareAheadPreparesOrCountsEveryTick) {
+  const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, "--seconds 0.2 --json --no-cyclictest --prepare-lead-us 100");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Json j;
+  ASSERT_TRUE(parse_json(r.out, j)) << r.out;
+  EXPECT_EQ(j.at("ticks").number, 200.0);
+  EXPECT_EQ(j.at("prepare_lead_us").number, 100.0);
+  // Each tick either woke ahead of its release and prepared, or woke too late.
+  EXPECT_EQ(j.at("prepares").number + j.at("late_prepares").number, 200.0);
+  EXPECT_EQ(j.at("allocations").number, 0.0);  // the copy in prepare() does not allocate
+  EXPECT_EQ(j.at("can_mismatches").number, 0.0);
+  EXPECT_GE(j.at("cpu").number, 0.0);  // pinned, to the CPU cyclictest would use
+}
+
+TEST(CpuGapsTool, BadArgumentsExitTwoAndARunReportsGaps) {
+  for (const char* args : {"", "--seconds", "--seconds 0", "--seconds x", "--seconds 1 --cpu -1", "--what"}) {
+    const ToolResult r = run_tool(BOOMRT_CPU_GAPS_EXE, args);
+    EXPECT_EQ(r.exit_code, 2) << "args: " << args;
+    EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
+  }
+  const ToolResult r = run_tool(BOOMRT_CPU_GAPS_EXE, "--seconds 0.2 --cpu 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("gaps per second:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("time lost in gaps"), std::string::npos) << r.out;
 }
 
 TEST(EcuTool, BadArgumentsExitTwo) {
