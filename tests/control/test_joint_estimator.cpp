@@ -314,3 +314,59 @@ TEST(JointEstimatorReacquire, ResumesFromTheFirstSampleAfterAGapButStillRefusesJ
   bad.reacquire_after_missed = 0;
   EXPECT_EQ(est.configure(bad), boomrt::control::EstimatorConfigError::kReacquireZero);
 }
+
+// A stalled ECU: the loop skipped releases, samples stopped reaching the estimator
+// for that long, and the first one after the stall is many periods' motion away.
+TEST(JointEstimatorStall, PredictsOverTheSkippedPeriodsAndReseedsAfterALongStall) {
+  boomrt::control::EstimatorConfig<double, 1> cfg;
+  cfg.max_step[0] = 0.01;
+  cfg.max_consecutive_rejects = 10;
+  const double dt = 0.001;
+  const double v = 4.0;  // rad/s: 4 mrad a period, 16 mrad over a 3-skip stall
+  auto moving = [&](boomrt::control::JointEstimator<double, 1>& est) {
+    ASSERT_EQ(est.configure(cfg), boomrt::control::EstimatorConfigError::kOk);
+    boomrt::VecN<double, 1> q;
+    for (int k = 0; k <= 500; ++k) {
+      q[0] = v * k * dt;
+      est.step(q, 1U, dt);
+    }
+    ASSERT_NEAR(est.state().qd[0], v, 1e-6);
+  };
+  // Three releases skipped: the motion meanwhile (16 mrad) exceeds max_step, but it
+  // is what the state predicts over four periods: accepted, nothing re-seeded.
+  {
+    boomrt::control::JointEstimator<double, 1> est;
+    moving(est);
+    boomrt::VecN<double, 1> q(v * 504 * dt);
+    const auto rep = est.step(q, 1U, dt, 3);
+    EXPECT_EQ(rep.rejected, 0U);
+    EXPECT_EQ(rep.status, EstimatorStatus::kOk);
+    EXPECT_NEAR(est.state().q[0], q[0], 1e-9);
+    EXPECT_NEAR(est.state().qd[0], v, 1e-6);
+    EXPECT_EQ(est.counters().reacquired, 0U);
+  }
+  // The same sample handed over as if one period had passed is a jump: refused.
+  {
+    boomrt::control::JointEstimator<double, 1> est;
+    moving(est);
+    boomrt::VecN<double, 1> q(v * 504 * dt);
+    EXPECT_EQ(est.step(q, 1U, dt).rejected, 1U);
+  }
+  // A stall of 100 periods while the valves held the boom (it stopped 0.4 rad short
+  // of the extrapolation): the next sample re-seeds, as after a sensor gap.
+  {
+    boomrt::control::JointEstimator<double, 1> est;
+    moving(est);
+    boomrt::VecN<double, 1> q(v * 500 * dt + 0.002);
+    const auto rep = est.step(q, 1U, dt, 100);
+    EXPECT_EQ(rep.rejected, 0U);
+    EXPECT_EQ(rep.status, EstimatorStatus::kOk);
+    EXPECT_DOUBLE_EQ(est.state().q[0], q[0]);
+    EXPECT_DOUBLE_EQ(est.state().qd[0], 0.0);
+    EXPECT_EQ(est.counters().reacquired, 1U);
+    // Samples flow again: a jump is refused as before.
+    for (int k = 0; k < 10; ++k) est.step(q, 1U, dt);
+    boomrt::VecN<double, 1> jumped(q[0] + 5 * cfg.max_step[0]);
+    EXPECT_EQ(est.step(jumped, 1U, dt).rejected, 1U);
+  }
+}

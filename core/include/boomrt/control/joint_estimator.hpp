@@ -33,6 +33,13 @@
 // extrapolated state is no reference to gate the sample against -- the boom was held
 // on its valves meanwhile -- and gating would reject every sample and lose the joint.
 // A jump while samples keep arriving is still refused.
+// A tick that follows skipped_ticks releases the loop skipped (a stalled ECU: the
+// deadline overruns of the period) predicts over the whole (1 + skipped_ticks) T
+// that passed, gates the innovation at (1 + skipped_ticks) max_step, and counts the
+// skipped releases as ticks without a sample: a stall as long as
+// reacquire_after_missed re-seeds from the next sample, as a sensor gap does.
+// Otherwise the sample after a stall sits many periods' motion from a one-period
+// prediction, every later sample is refused, and the joint is lost.
 #include <cmath>
 #include <cstdint>
 
@@ -175,9 +182,10 @@ class JointEstimator {
     }
   }
 
-  // One tick. q_meas[i] is used only where `fresh` has bit i set. Constant cost:
-  // one pass over the joints, no data-dependent loops.
-  EstimatorReport step(const VecN<S, N>& q_meas, JointMask fresh, S dt_s) {
+  // One tick. q_meas[i] is used only where `fresh` has bit i set; skipped_ticks:
+  // the loop's releases skipped since the previous tick. Constant cost: one pass
+  // over the joints, no data-dependent loops.
+  EstimatorReport step(const VecN<S, N>& q_meas, JointMask fresh, S dt_s, std::uint32_t skipped_ticks = 0) {
     EstimatorReport rep;
     if (!is_finite(dt_s) || !(dt_s > S(0))) {
       ++counters_.bad_dt;
@@ -186,7 +194,11 @@ class JointEstimator {
       return rep;
     }
     if (dt_s != dt_cached_s_) update_gains(dt_s);
-    const S T = dt_s;
+    // Saturated: beyond reacquire_after_missed a stall re-seeds anyway.
+    const std::uint32_t skipped =
+        skipped_ticks < config_.reacquire_after_missed ? skipped_ticks : config_.reacquire_after_missed;
+    const S periods = S(1) + static_cast<S>(skipped);
+    const S T = dt_s * periods;  // time since the previous tick
     const S half_T2 = S(0.5) * T * T;
     for (int i = 0; i < N; ++i) {
       const unsigned u = static_cast<unsigned>(i);
@@ -217,10 +229,12 @@ class JointEstimator {
       // counters move by 0 or 1.
       const bool finite = is_finite(y);
       const S r = finite ? y - q_pred : S(0);
-      const std::uint32_t missed = consecutive_missed_[u];
+      const std::uint32_t missed_sum = consecutive_missed_[u] + skipped;
+      const std::uint32_t missed =
+          missed_sum < config_.reacquire_after_missed ? missed_sum : config_.reacquire_after_missed;
       const bool reacquire = has_sample && finite && missed >= config_.reacquire_after_missed;
       consecutive_missed_[u] = has_sample ? 0U : missed + static_cast<std::uint32_t>(missed < config_.reacquire_after_missed);
-      const bool jump = std::fabs(r) > config_.max_step[i] && !reacquire;
+      const bool jump = std::fabs(r) > config_.max_step[i] * periods && !reacquire;
       const bool accept = has_sample && finite && !jump;
       counters_.reacquired += static_cast<std::uint32_t>(reacquire);
       const bool refused = has_sample && !accept;

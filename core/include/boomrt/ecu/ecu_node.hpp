@@ -171,6 +171,7 @@ class EcuNode {
     in_.reset_request = sp_fresh && sp.reset_request;
     counters_.reset_requests += static_cast<std::uint32_t>(in_.reset_request);
     in_.overrun = overruns_since_last > 0;
+    in_.skipped_ticks = overruns_since_last;
     counters_.overruns += overruns_since_last;
 
     const std::uint32_t refused_before = out_.counters.set_points_refused;

@@ -139,6 +139,7 @@ struct TickInput {
   S move_time_s = S(0);
   bool reset_request = false;              // clear a latched FAULT (needs valid input)
   bool overrun = false;                    // the previous tick missed its deadline
+  std::uint32_t skipped_ticks = 0;         // releases the loop skipped since the previous tick
   S slope_roll_rad = S(0);                 // truck attitude from level (ISO 8855)
   S slope_pitch_rad = S(0);
 };
@@ -224,7 +225,7 @@ class Executive {
     ++counters_.ticks;
 
     // 1. Joint state.
-    out.estimator = estimator_.step(in.q_measured, in.fresh, dt);
+    out.estimator = estimator_.step(in.q_measured, in.fresh, dt, in.skipped_ticks);
     out.estimate = estimator_.state();
     const control::JointState<S, N>& x = out.estimate;
 
