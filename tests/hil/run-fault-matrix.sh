@@ -20,7 +20,9 @@
 #      the VM, default 900), BOOMRT_FM_PROBE=HZ[,HZ..] (boomrt-ecu alone first at
 #      these rates, its loop report printed), BOOMRT_FM_NO_RT=1 (boomrt-ecu --no-rt
 #      in the guest instead of SCHED_FIFO), BOOMRT_FM_SKIP_BUILD=1 (use the programs already in the
-#      build folder), BOOMRT_JOBS.
+#      build folder), BOOMRT_FM_SIM + BOOMRT_FM_ECU (aarch64 boomrt and boomrt-ecu built
+#      elsewhere, e.g. by the aarch64 preset: nothing is built; ctest hil_fault_matrix
+#      in build/aarch64 passes its own), BOOMRT_JOBS.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -50,7 +52,15 @@ guest="$("$here/fetch-guest.sh" | tail -n 1)"
 kernel="$KERNEL_DIR/boot/vmlinuz-$KERNEL_VERSION"
 [ -f "$kernel" ] || { log "kernel image $kernel missing"; echo "stage: hil-fault-matrix FAIL (no kernel)"; exit 1; }
 
-if [ "${BOOMRT_FM_SKIP_BUILD:-0}" = 1 ]; then
+sim_bin="$build/sim/boomrt"; ecu_bin="$build/platform/boomrt-ecu"
+if [ -n "${BOOMRT_FM_SIM:-}" ] || [ -n "${BOOMRT_FM_ECU:-}" ]; then
+  sim_bin="${BOOMRT_FM_SIM:?BOOMRT_FM_SIM must be set with BOOMRT_FM_ECU}"
+  ecu_bin="${BOOMRT_FM_ECU:?BOOMRT_FM_ECU must be set with BOOMRT_FM_SIM}"
+  for b in "$sim_bin" "$ecu_bin"; do
+    [ -x "$b" ] || { log "$b: no such program (build the aarch64 preset first)"; echo "stage: hil-fault-matrix FAIL (no $b)"; exit 1; }
+  done
+  log "using the aarch64 programs $sim_bin and $ecu_bin"
+elif [ "${BOOMRT_FM_SKIP_BUILD:-0}" = 1 ]; then
   log "BOOMRT_FM_SKIP_BUILD=1: using the programs already built in $build"
 else
   log "cross-building boomrt and boomrt-ecu for aarch64 in $build"
@@ -59,7 +69,6 @@ else
     "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null
   cmake --build "$build" --target boomrt boomrt-ecu -j "$jobs" >/dev/null
 fi
-sim_bin="$build/sim/boomrt"; ecu_bin="$build/platform/boomrt-ecu"
 mkdir -p "$build/fault-matrix"
 act_bin="$build/fault-matrix/fm-act"
 aarch64-linux-gnu-gcc -static -O2 -std=c11 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror \
