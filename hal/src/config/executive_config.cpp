@@ -21,6 +21,7 @@ ecu::ExecutiveConfig<double, N> executive_config_from(const MachineConfig<N>& ma
     if (c.qdd_max[k] > 0) e.reference.qdd_max[i] = c.qdd_max[k];
   }
   e.estimator.max_consecutive_rejects = c.estimator_max_rejects;
+  e.estimator.reacquire_after_missed = c.estimator_reacquire_after_missed;
   e.envelope.warning_margin = c.warning_margin;
   e.envelope.limit_margin = c.limit_margin;
   e.envelope_lookahead_s = c.lookahead;

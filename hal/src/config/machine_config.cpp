@@ -207,10 +207,11 @@ bool read_control_estimator(TomlReader& r, const toml::table& control, int contr
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.estimator";
-  return r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects"}) &&
+  return r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects", "reacquire_after_missed"}) &&
          positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) &&
          positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) &&
-         r.ticks(*t, path, "max_rejects", c.estimator_max_rejects);
+         r.ticks(*t, path, "max_rejects", c.estimator_max_rejects) &&
+         r.ticks(*t, path, "reacquire_after_missed", c.estimator_reacquire_after_missed);
 }
 
 template <int N>

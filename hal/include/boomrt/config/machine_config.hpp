@@ -35,6 +35,7 @@ struct ControlSection {
   std::array<double, N> estimator_bandwidth = filled<N>(20.0);  // [Hz]
   std::array<double, N> estimator_max_step = filled<N>(0.05);   // largest plausible innovation
   std::uint32_t estimator_max_rejects = 50;     // rejections in a row -> joint lost
+  std::uint32_t estimator_reacquire_after_missed = 5;  // ticks without a sample -> next one re-seeds
   // [control.reference]; 0 = the joint type's default: 0.5 rad/s, 1 rad/s^2
   // (0.2 m/s, 0.4 m/s^2 prismatic)
   std::array<double, N> qd_max{};
