@@ -1,8 +1,5 @@
 #include "boomrt/config/machine_config.hpp"
 
-#include <cmath>
-#include <cstdint>
-#include <initializer_list>
 #include <sstream>
 #include <string_view>
 
@@ -18,7 +15,7 @@ std::string fmt_short(double v) {
   return s.str();
 }
 
-// Keeps `out` when an optional key is absent.
+// Three numbers; an optional key that is absent keeps `out`.
 bool vec3(TomlReader& r, const toml::table& t, int table_line, const std::string& table_path, std::string_view key,
           Vec3<double>& out, bool required = true) {
   double v[3] = {out.x(), out.y(), out.z()};
