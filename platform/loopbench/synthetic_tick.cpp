@@ -80,6 +80,13 @@ void SyntheticTick::trajectory(double t_s, VecN<double, kJoints>& q) const noexc
 void SyntheticTick::prepare(std::uint64_t release_us) noexcept {
   if (!node_configured_) return;
   shadow_ = node_;
+  // Last period's positions once more, with the alive counter the coming sample will
+  // carry: the copy encodes, decodes and checks them and steps on a fresh sample,
+  // the path the real tick takes at the release.
+  std::array<can::Frame, Set::Positions::kSpec.frames> frames{};
+  if (can::encode_all<Set::Positions>(last_sent_, position_counter_, addressing_, frames) == can::EncodeStatus::kOk) {
+    for (const can::Frame& f : frames) shadow_.receive(f, release_us);
+  }
   shadow_.step(release_us, 0, shadow_tx_);
 }
 
@@ -113,6 +120,7 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
     degraded = true;
   }
   position_counter_ = can::next_alive_counter(position_counter_);
+  last_sent_ = sent;
   for (const can::Frame& f : pos_frames) {
     if (sensor_->send(f) != hal::CanStatus::kOk) ++counters_.send_failures;
   }

@@ -50,8 +50,9 @@ class SyntheticTick final : public platform::Tick {
 
   platform::TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept override;
   // Warm-up before the release (LoopConfig::prepare_lead_ns): a copy of the ECU
-  // node runs this period's step on the last input, so the real step finds its
-  // code, data and branch history warm; the node itself is not touched.
+  // node receives the last sample again and runs this period's step on it, so the
+  // real receive and step find their code, data and branch history warm; the node
+  // itself is not touched.
   void prepare(std::uint64_t release_us) noexcept override;
   void on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept override;
 
@@ -70,6 +71,7 @@ class SyntheticTick final : public platform::Tick {
   Node::TxFrames tx_{};
   Node shadow_{};  // prepare()'s copy
   Node::TxFrames shadow_tx_{};
+  can::JointPositions<double, kJoints> last_sent_{};  // the sensor's last sample
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
 
