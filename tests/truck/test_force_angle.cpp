@@ -76,6 +76,10 @@ Reference papadopoulos_rey(const std::array<Vec3<double>, 4>& c, const Vec3<doub
   return r;
 }
 
+std::array<double, 4> unsprung_masses(const bt::TruckParams<double>& p) {
+  return {p.front.unsprung_mass_kg, p.front.unsprung_mass_kg, p.rear.unsprung_mass_kg, p.rear.unsprung_mass_kg};
+}
+
 double vehicle_mass(const bt::TruckParams<double>& p) {
   return p.sprung_mass_kg + 2 * p.front.unsprung_mass_kg + 2 * p.rear.unsprung_mass_kg;
 }
@@ -85,11 +89,10 @@ double vehicle_mass(const bt::TruckParams<double>& p) {
 void applied_net_wrench(const bt::TruckParams<double>& p, const Wrench<double>& w, const Vec3<double>& g,
                         Vec3<double>& f_r, Vec3<double>& n_r) {
   const auto c = contacts(p);
-  const double mu[4] = {p.front.unsprung_mass_kg, p.front.unsprung_mass_kg, p.rear.unsprung_mass_kg,
-                        p.rear.unsprung_mass_kg};
+  const auto mu = unsprung_masses(p);
   f_r = w.force_N + vehicle_mass(p) * g;
   n_r = w.moment_Nm;
-  for (int i = 0; i < 4; ++i) n_r += c[i].cross(mu[i] * g);
+  for (std::size_t i = 0; i < 4; ++i) n_r += c[i].cross(mu[i] * g);
 }
 
 // The real boom's wrench on the truck while it moves (RNE with velocities and
@@ -181,12 +184,9 @@ TEST(ForceAngle, MatchesPapadopoulosReyOverDynamicWrenches) {
   const double W = vehicle_mass(p) * kG;
   // The truck's own centre of mass (sprung at the CG, unsprung at the contacts).
   Vec3<double> com = Vec3<double>::Zero();
-  {
-    const double mu[4] = {p.front.unsprung_mass_kg, p.front.unsprung_mass_kg, p.rear.unsprung_mass_kg,
-                          p.rear.unsprung_mass_kg};
-    for (int i = 0; i < 4; ++i) com += mu[i] * c[i];
-    com /= vehicle_mass(p);
-  }
+  const auto mu = unsprung_masses(p);
+  for (std::size_t i = 0; i < 4; ++i) com += mu[i] * c[i];
+  com /= vehicle_mass(p);
   int negative = 0, upward = 0;
   for (int k = 0; k < 3000; ++k) {
     const Vec3<double> g = bt::gravity_in_truck(kG, 0.2 * u(rng), 0.2 * u(rng));

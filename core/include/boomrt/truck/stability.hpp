@@ -117,13 +117,13 @@ namespace detail {
 // A value that orders angles atan2(y, x) in (-pi, pi] like the angles themselves,
 // with one division instead of an atan2 (the "diamond angle", made signed). A
 // negative zero y with x < 0 is -pi for atan2, so it orders first here too.
+// Selects, not branches: the same work for every input.
 template <typename S>
 S pseudo_angle(S y, S x) {
   const S sum = std::fabs(x) + std::fabs(y);
-  if (!(sum > S(0))) return S(0);
-  const S r = y / sum;  // in [-1, 1]
-  if (x >= S(0)) return r;
-  return std::signbit(y) ? S(-2) - r : S(2) - r;
+  const S r = y / (sum > S(0) ? sum : S(1));  // in [-1, 1]; 0 for a zero vector
+  const S behind = std::signbit(y) ? S(-2) - r : S(2) - r;
+  return x >= S(0) || !(sum > S(0)) ? r : behind;
 }
 
 // Signed distance of a point (truck axes, ground plane) inside the wheel polygon:
@@ -133,10 +133,9 @@ S polygon_margin(const TruckModel<S>& m, S x_m, S y_m, Edge& edge) {
   S margin = std::numeric_limits<S>::max();
   for (std::size_t e = 0; e < kEdges; ++e) {
     const S d = m.edge_normal_x[e] * x_m + m.edge_normal_y[e] * y_m - m.edge_offset_m[e];
-    if (d < margin) {
-      margin = d;
-      edge = static_cast<Edge>(e);
-    }
+    const bool lower = d < margin;
+    margin = lower ? d : margin;
+    edge = lower ? static_cast<Edge>(e) : edge;
   }
   return margin;
 }
@@ -232,10 +231,9 @@ void fill_load_measures(const TruckModel<S>& m, const WheelLoads<S>& loads, S co
   st.min_load_ratio = std::numeric_limits<S>::max();
   for (std::size_t i = 0; i < kCorners; ++i) {
     const S r = loads.load_N[i] * m.inverse_static_load_perN[i];
-    if (r < st.min_load_ratio) {
-      st.min_load_ratio = r;
-      st.min_load_corner = static_cast<Corner>(i);
-    }
+    const bool lower = r < st.min_load_ratio;
+    st.min_load_ratio = lower ? r : st.min_load_ratio;
+    st.min_load_corner = lower ? static_cast<Corner>(i) : st.min_load_corner;
   }
   st.cop_x_m = cop_x_m;
   st.cop_y_m = cop_y_m;
