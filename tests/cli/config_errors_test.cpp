@@ -218,7 +218,16 @@ TEST(ConfigErrors, EffortLimitsAndEstimatorPerJoint) {
                       "expected 5 numbers, got 4");
   const std::string text5 = edited("max_step = [0.05,", "max_stepp = [0.05,");
   expect_config_error("estimator_unknown", text5, line_of(text5, "max_stepp"), "control.estimator.max_stepp",
-                      "unknown key (allowed here: bandwidth, max_step, max_rejects)");
+                      "unknown key (allowed here: bandwidth, max_step, max_rejects, reacquire_after_missed)");
+}
+
+TEST(ConfigErrors, InputAgeMustBeATickCountWithinTheEstimatorsMissedCount) {
+  const std::string text = edited("input_max_age_ticks = 1", "input_max_age_ticks = 6");
+  expect_config_error("input_age_long", text, line_of(text, "input_max_age_ticks = 6"), "control.fault.input_max_age_ticks",
+                      "must not exceed control.estimator.reacquire_after_missed (5)");
+  const std::string text2 = edited("input_max_age_ticks = 1", "input_max_age_ticks = 0");
+  expect_config_error("input_age_zero", text2, line_of(text2, "input_max_age_ticks = 0"),
+                      "control.fault.input_max_age_ticks", "must be an integer in [1, 100000000] (got 0)");
 }
 
 TEST(ConfigErrors, EnvelopeWarningMustExceedTheLimit) {

@@ -127,3 +127,21 @@ TEST(EstimatorKeys, UnknownKeyListsReacquireAfterMissed) {
 }
 
 }  // namespace
+
+// [control.fault] input_max_age_ticks reaches the executive's FaultConfig, which the
+// executive accepts up to the estimator's reacquire_after_missed.
+TEST(FaultKeys, InputMaxAgeTicksReachesTheExecutive) {
+  std::string text = default_text();
+  const std::string line = "input_max_age_ticks = 1";
+  const std::size_t at = text.find(line);
+  ASSERT_NE(at, std::string::npos) << "config/f450_boom.toml no longer has '" << line << "'";
+  text.replace(at, line.size(), "input_max_age_ticks = 2");
+  const Loaded l = load("input_age", text);
+  ASSERT_TRUE(l.ok) << l.err.to_string();
+  const auto e = executive_of(l.cfg);
+  EXPECT_EQ(e.fault.input_max_age_ticks, 2U);
+  EXPECT_EQ(boomrt::control::validate(e.fault), boomrt::control::FaultConfigError::kOk);
+  const Loaded d = load("input_age_default", default_text());
+  ASSERT_TRUE(d.ok) << d.err.to_string();
+  EXPECT_EQ(executive_of(d.cfg).fault.input_max_age_ticks, boomrt::control::FaultConfig{}.input_max_age_ticks);
+}

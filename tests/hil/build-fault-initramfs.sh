@@ -13,6 +13,10 @@
 # OVERRUN_WINDOW (default: the file's) replaces [control.fault] overrun_window_ticks:
 # the window is meant as a time (1000 ticks = 1 s at 1 kHz), and at 100 Hz 1000 ticks
 # would gather an emulator's scheduling hiccups over 10 s into a "burst".
+# [control.fault] input_max_age_ticks becomes 2: the plant and the ECU free-run at
+# the same rate in two processes, and when their periods fall in phase the ECU's
+# ticks see 0 and 2 position frames alternately (INIT then never counted
+# init_valid_ticks valid ticks in a row).
 # usage: tests/hil/build-fault-initramfs.sh GUEST_DIR BOOMRT_BIN BOOMRT_ECU_BIN FM_ACT_BIN OUT_INITRD
 #                                           [GAIN_SCALE [OVERRUN_WINDOW]]
 set -euo pipefail
@@ -65,11 +69,14 @@ awk -v k="$gain_scale" -v w="$window" '
     for (i = 1; i <= n; ++i) out = out (i > 1 ? ", " : "") sprintf("%.1f", v[i] * k)
     print out "]  # config/f450_boom.toml x " k " (tests/hil/build-fault-initramfs.sh)"; next
   }
+  /^input_max_age_ticks *=/ {
+    print "input_max_age_ticks = 2  # plant and ECU free-run at one rate (tests/hil/build-fault-initramfs.sh)"; next
+  }
   w != "" && /^overrun_window_ticks *=/ {
     print "overrun_window_ticks = " w "  # the HIL rate'"'"'s 1 s (tests/hil/build-fault-initramfs.sh)"; next
   }
   { print }' "$root/config/f450_boom.toml" >"$stage/fm/f450_boom.toml"
-grep -E '^(kp|kd|overrun_window_ticks) = ' "$stage/fm/f450_boom.toml" >&2
+grep -E '^(kp|kd|overrun_window_ticks|input_max_age_ticks) = ' "$stage/fm/f450_boom.toml" >&2
 cp "$here"/fault-matrix/cases/*.toml "$stage/fm/cases/"
 cp "$here/fault-matrix/judge-case.awk" "$stage/fm/"
 cp "$here/fault-matrix/guest-fault-matrix.sh" "$stage/init"

@@ -248,7 +248,8 @@ bool read_control_fault(TomlReader& r, const toml::table& control, int control_l
   const std::string path = "control.fault";
   control::FaultConfig& f = c.fault;
   if (!(r.only_keys(*t, path, {"startup_timeout_ticks", "init_valid_ticks", "stale_after_ticks",
-                               "recover_valid_ticks", "hold_max_ticks", "overrun_window_ticks", "overrun_limit"}) &&
+                               "recover_valid_ticks", "hold_max_ticks", "overrun_window_ticks", "overrun_limit",
+                               "input_max_age_ticks"}) &&
         r.ticks(*t, path, "startup_timeout_ticks", f.startup_timeout_ticks) &&
         r.ticks(*t, path, "init_valid_ticks", f.init_valid_ticks) &&
         r.ticks(*t, path, "stale_after_ticks", f.stale_after_ticks) &&
@@ -256,8 +257,17 @@ bool read_control_fault(TomlReader& r, const toml::table& control, int control_l
         r.ticks(*t, path, "hold_max_ticks", f.hold_max_ticks) &&
         r.ticks(*t, path, "overrun_window_ticks", f.overrun_window_ticks,
               control::FaultMonitor::kMaxOverrunWindowTicks) &&
-        r.ticks(*t, path, "overrun_limit", f.overrun_limit))) {
+        r.ticks(*t, path, "overrun_limit", f.overrun_limit) &&
+        r.ticks(*t, path, "input_max_age_ticks", f.input_max_age_ticks))) {
     return false;
+  }
+  // The estimator's count of ticks without a sample stops at reacquire_after_missed
+  // ([control.estimator] is read first): a longer age would never call input stale.
+  if (f.input_max_age_ticks > c.estimator_reacquire_after_missed) {
+    const toml::node* n = t->get("input_max_age_ticks");
+    return r.fail(n, key_path(path, "input_max_age_ticks"),
+                  "must not exceed control.estimator.reacquire_after_missed (" +
+                      std::to_string(c.estimator_reacquire_after_missed) + ")");
   }
   // The state machine's own consistency rules, blamed on the key that breaks them.
   const control::FaultConfigError e = control::validate(f);

@@ -45,6 +45,10 @@ key() {  # key() TABLE KEY DEFAULT
   echo "${v:-$3}"
 }
 STALE_TICKS="$(key control.fault stale_after_ticks 10)"
+# A sample may be input_max_age_ticks - 1 ticks old and still valid: the stale count
+# starts that much later.
+INPUT_AGE="$(key control.fault input_max_age_ticks 1)"
+STALE_TICKS=$((STALE_TICKS + INPUT_AGE - 1))
 STARTUP_TICKS="$(key control.fault startup_timeout_ticks 2000)"
 OVERRUN_LIMIT="$(key control.fault overrun_limit 5)"
 OVERRUN_WINDOW="$(key control.fault overrun_window_ticks 1000)"
@@ -380,7 +384,7 @@ act_bound="$(awk -v t="$CMD_TIMEOUT_MS" -v r="$rate" -v m="$M" 'BEGIN { printf "
 # Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th ends at
 # 40 + 150 (limit - 1) ms (0.64 s for 5), its overrun is seen on the next tick.
 burst_bound="$(awk -v k="$OVERRUN_LIMIT" -v s="$STATUS_MS" -v m="$M" -v r="$rate" 'BEGIN { printf "%.0f", 40 + 150 * (k - 1) + 2000 / r + s + m }')"
-echo "BOOMRT_HIL fault config: stale_after_ticks $STALE_TICKS, startup_timeout_ticks $STARTUP_TICKS, overrun_limit $OVERRUN_LIMIT in overrun_window_ticks $OVERRUN_WINDOW, estimator max_rejects $ESTIMATOR_LOST_TICKS; $(grep -E '^(kp|kd) = ' /fm/f450_boom.toml | cut -d'#' -f1 | tr '\n' ' ')"
+echo "BOOMRT_HIL fault config: stale_after_ticks + input_max_age_ticks - 1 = $STALE_TICKS, startup_timeout_ticks $STARTUP_TICKS, overrun_limit $OVERRUN_LIMIT in overrun_window_ticks $OVERRUN_WINDOW, estimator max_rejects $ESTIMATOR_LOST_TICKS; $(grep -E '^(kp|kd) = ' /fm/f450_boom.toml | cut -d'#' -f1 | tr '\n' ' ')"
 echo "BOOMRT_HIL bounds [ms]: hold $hold_bound, estimator-lost fault $lost_bound, bus-down $bus_bound, actuators $act_bound, overrun burst $burst_bound (ticks of $(ms_of_ticks 1) ms + ${STATUS_MS} ms status period + ${M} ms margin)"
 
 mkdir -p /tmp/out
