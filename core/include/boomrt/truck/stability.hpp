@@ -95,7 +95,7 @@ struct Stability {
   Edge critical_edge = Edge::kNone;   // edge of the minimum force angle
   // theta_i per edge (front, left, rear, right). assess_truck() fills all four;
   // the per-tick evaluate_stability() only the critical edge's (the rest NaN), as
-  // it finds the minimum by a pseudo-angle and calls atan2 once.
+  // it finds the minimum by a pseudo-angle and calls atan2 once per force angle.
   std::array<S, kEdges> edge_angle_rad{};
   // The force angle of the boom's wrench and the weight alone (rigid truck / the
   // wrench held): per tick a prediction, not the truck's present state.
