@@ -137,12 +137,16 @@ class SimRun {
     int t = 0, q = 0, qd = 0, q_ref = 0, effort_cmd = 0, effort = 0, mount = 0, cg = 0, loads = 0, lifted = 0;
     int min_load_ratio = 0, cop_margin = 0, force_angle = 0, tip_over = 0, mode = 0, ecu_mode = 0, fault_code = 0;
     int envelope_scale = 0, envelope_reason = 0, ecu_margin = 0, ecu_margin_predicted = 0;
+    int applied_force_angle = 0, applied_tip_over = 0;
   } col_{};
   std::vector<FaultReaction> reactions_;
   double min_cop_margin_m_ = 1e300;
   double min_load_ratio_ = 1e300;
   bool any_lifted_ = false;
   bool tipped_ = false;
+  double min_force_angle_Nrad_ = 1e300;
+  double min_applied_force_angle_Nrad_ = 1e300;
+  std::uint64_t applied_tip_over_periods_ = 0;
   std::uint64_t periods_ = 0;
   std::uint64_t effort_periods_ = 0;
   Vec last_qd_ = Vec::Zero();

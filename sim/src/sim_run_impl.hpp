@@ -180,6 +180,9 @@ void SimRun<N>::setup_log() {
   col_.cop_margin = log_.add("cop_margin_m");
   col_.force_angle = log_.add("force_angle_Nrad");
   col_.tip_over = log_.add("tip_over");
+  // The rigid-truck force angle of the wrench alone: what would tip if it were held.
+  col_.applied_force_angle = log_.add("applied_force_angle_Nrad");
+  col_.applied_tip_over = log_.add("applied_tip_over");
   col_.mode = log_.add("command_mode");     // what the actuators did: 0 disabled, 1 effort, 2 hold
   col_.ecu_mode = log_.add("ecu_mode");     // ControllerStatus mode: 0 init, 2 run, 3 hold, 5 fault
   col_.fault_code = log_.add("fault_code");
@@ -301,6 +304,8 @@ void SimRun<N>::log_row(double t_s, const can::JointCommands<double, N>& cmd) {
   log_.set(col_.cop_margin, p.stability.cop_margin_m);
   log_.set(col_.force_angle, p.stability.force_angle_Nrad);
   log_.set(col_.tip_over, p.stability.tip_over ? 1 : 0);
+  log_.set(col_.applied_force_angle, p.stability.applied_force_angle_Nrad);
+  log_.set(col_.applied_tip_over, p.stability.applied_tip_over ? 1 : 0);
   log_.set(col_.mode, static_cast<double>(static_cast<int>(cmd.mode)));
   const sim::EcuTelemetry& tel = boom_.telemetry();
   log_.set(col_.ecu_mode, tel.controller_status.has ? static_cast<double>(static_cast<int>(tel.controller_status.value.mode)) : -1);
@@ -321,6 +326,9 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
   min_load_ratio_ = std::fmin(min_load_ratio_, p.stability.min_load_ratio);
   for (bool l : p.wheel_loads.lifted) any_lifted_ = any_lifted_ || l;
   tipped_ = tipped_ || p.stability.tip_over;
+  min_force_angle_Nrad_ = std::fmin(min_force_angle_Nrad_, p.stability.force_angle_Nrad);
+  min_applied_force_angle_Nrad_ = std::fmin(min_applied_force_angle_Nrad_, p.stability.applied_force_angle_Nrad);
+  applied_tip_over_periods_ += p.stability.applied_tip_over ? 1U : 0U;
   if (cmd.mode == can::CommandMode::kEffort) ++effort_periods_;
   const sim::EcuTelemetry& tel = boom_.telemetry();
   const bool known = tel.controller_status.has;
@@ -513,6 +521,9 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   j.key("min_load_ratio").value(min_load_ratio_);
   j.key("wheel_lifted").value(any_lifted_);
   j.key("tip_over").value(tipped_);
+  j.key("min_force_angle_Nrad").value(min_force_angle_Nrad_);
+  j.key("min_applied_force_angle_Nrad").value(min_applied_force_angle_Nrad_);
+  j.key("applied_tip_over_periods").value(static_cast<double>(applied_tip_over_periods_));
   const sim::EcuTelemetry& tel = boom_.telemetry();
   j.key("ecu_final_mode").value(tel.controller_status.has ? controller_mode_name(tel.controller_status.value.mode)
                                                           : "silent");

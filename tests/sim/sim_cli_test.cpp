@@ -129,6 +129,23 @@ TEST(SimScenario, TipOverApproachIsStoppedByTheEnvelopeBeforeTheTruckTips) {
   const auto fq = json_array(r.summary, "final_q");
   ASSERT_EQ(fq.size(), 5U);
   EXPECT_LT(fq[3], 1.2 - 0.05);  // the extension did not reach full stroke
+  // Neither the truck's whole wrench nor the boom's held one ever passed an edge.
+  EXPECT_GT(json_number(r.summary, "min_force_angle_Nrad"), 0);
+  EXPECT_GT(json_number(r.summary, "min_applied_force_angle_Nrad"), 0);
+  EXPECT_EQ(json_number(r.summary, "applied_tip_over_periods"), 0);
+}
+
+// Plain PD cannot hold this load: the boom sinks over the side whatever the envelope
+// allows, the right wheels lift and the truck pivots on its left edge.
+TEST(SimScenario, TipOverApproachWithPlainPdTipsTheTruck) {
+  const SimResult r = sim("--scenario tip-over-approach --controller pd --no-plots");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_number(r.summary, "tip_over"), 1);
+  EXPECT_EQ(json_number(r.summary, "wheel_lifted"), 1);
+  // Pivoting, the ground carries the truck on the edge alone: the whole wrench's
+  // force angle about that edge is 0 (no restoring moment left), never positive.
+  EXPECT_LE(json_number(r.summary, "min_force_angle_Nrad"), 0);
+  EXPECT_GT(json_number(r.summary, "applied_tip_over_periods"), 0);
 }
 
 TEST(SimScenario, SlewToSideMovesTheLoadToTheLeftWheels) {
