@@ -239,6 +239,13 @@ int main(int argc, char** argv) {
   std::fprintf(stderr, "  node: %u ticks, %u frames rejected (E2E), %u set points, %u resets requested, state %s\n",
                n.ticks, n.frames_rejected, n.set_points, n.reset_requests,
                control::to_string(node->output().fault.state));
+  const control::EstimatorCounters& ec = node->executive().estimator_counters();
+  std::fprintf(stderr,
+               "  estimator: %u samples accepted, %u missed, %u refused as jumps, %u non-finite, %u re-acquired\n",
+               ec.samples_accepted, ec.samples_missed, ec.rejected_jump, ec.rejected_non_finite, ec.reacquired);
+  const control::FaultCounters& fc = node->executive().fault_monitor().counters();
+  std::fprintf(stderr, "  fault: %u holds, %u recoveries, %u faults, %u overrun ticks, %u resets (%u refused)\n",
+               fc.holds, fc.recoveries, fc.faults, fc.overruns, fc.resets_accepted, fc.resets_refused);
   print_transitions(stderr, node->transitions());
   return exit == platform::LoopExit::kSleepFailed ? 1 : 0;
 }

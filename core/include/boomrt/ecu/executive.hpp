@@ -350,6 +350,7 @@ class Executive {
 
   const ExecutiveConfig<S, N>& config() const { return config_; }
   const control::FaultMonitor& fault_monitor() const { return fault_; }
+  const control::EstimatorCounters& estimator_counters() const { return estimator_.counters(); }
   const control::EffortCounters& effort_counters() const { return effort_counters_; }
 
  private:
