@@ -34,6 +34,7 @@
 #include <cmath>
 #include <limits>
 
+#include "boomrt/core/atan2_fixed_cost.hpp"
 #include "boomrt/core/types.hpp"
 #include "boomrt/truck/corner.hpp"
 #include "boomrt/truck/model.hpp"
@@ -201,8 +202,9 @@ EdgeForceAngles<S> loaded_edge_force_angles(const TruckModel<S>& m, const WheelL
   return out;
 }
 
-// The minimum over the edges (by pseudo-angle, one atan2), and every edge's angle
-// when `per_edge` is given. Returns the smallest restoring moment [N m].
+// The minimum over the edges (by pseudo-angle, one constant-cost atan2), and
+// every edge's angle when `per_edge` is given. Returns the smallest restoring
+// moment [N m].
 template <typename S>
 S min_force_angle(const EdgeForceAngles<S>& a, S& angle_rad, S& beta_Nrad, Edge& edge,
                   std::array<S, kEdges>* per_edge) {
@@ -217,9 +219,9 @@ S min_force_angle(const EdgeForceAngles<S>& a, S& angle_rad, S& beta_Nrad, Edge&
     best_x = lower ? a.x[e] : best_x;
     edge = lower ? static_cast<Edge>(e) : edge;
     min_moment = a.y[e] < min_moment ? a.y[e] : min_moment;
-    if (per_edge != nullptr) (*per_edge)[e] = std::atan2(a.y[e], a.x[e]);
+    if (per_edge != nullptr) (*per_edge)[e] = atan2_fixed_cost(a.y[e], a.x[e]);
   }
-  angle_rad = std::atan2(best_y, best_x);
+  angle_rad = atan2_fixed_cost(best_y, best_x);
   beta_Nrad = angle_rad * a.f_norm;
   return min_moment;
 }
