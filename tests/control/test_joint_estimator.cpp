@@ -370,3 +370,36 @@ TEST(JointEstimatorStall, PredictsOverTheSkippedPeriodsAndReseedsAfterALongStall
     EXPECT_EQ(est.step(jumped, 1U, dt).rejected, 1U);
   }
 }
+
+// The HIL guest's case: 100 Hz with the 1 kHz file's 50 Hz bandwidth (near-deadbeat
+// gains, beta / T ~ 143 1/s). A 3-period stall during which the valves stopped the
+// boom: the sample after it sits 3 periods' motion short of the prediction. That
+// innovation says when the samples were taken, not how fast the joint moves: it must
+// not be turned into velocity, or the next predictions overshoot past max_step and
+// every later sample is refused.
+TEST(JointEstimatorStall, AStallsInnovationDoesNotBecomeVelocity) {
+  boomrt::control::JointEstimator<double, 1> est;
+  boomrt::control::EstimatorConfig<double, 1> cfg;
+  cfg.bandwidth_hz.setConstant(50.0);
+  cfg.max_step[0] = 0.05;
+  cfg.max_consecutive_rejects = 50;
+  ASSERT_EQ(est.configure(cfg), boomrt::control::EstimatorConfigError::kOk);
+  const double dt = 0.01;
+  const double v = 0.5;
+  boomrt::VecN<double, 1> q;
+  for (int k = 0; k <= 100; ++k) {
+    q[0] = v * k * dt;
+    est.step(q, 1U, dt);
+  }
+  // Stopped one period after the last tick, three releases skipped.
+  q[0] += v * dt;
+  const auto rep = est.step(q, 1U, dt, 3);
+  EXPECT_EQ(rep.rejected, 0U);
+  EXPECT_LE(std::fabs(est.state().qd[0]), v + 1e-9) << "no velocity out of the stall's innovation";
+  // Standing still from here on: every sample accepted, the estimate settles on it.
+  std::uint32_t refused = 0;
+  for (int k = 0; k < 100; ++k) refused += est.step(q, 1U, dt).rejected;
+  EXPECT_EQ(refused, 0U);
+  EXPECT_NEAR(est.state().q[0], q[0], 1e-6);
+  EXPECT_NEAR(est.state().qd[0], 0.0, 1e-4);
+}

@@ -35,8 +35,11 @@
 // A jump while samples keep arriving is still refused.
 // A tick that follows skipped_ticks releases the loop skipped (a stalled ECU: the
 // deadline overruns of the period) predicts over the whole (1 + skipped_ticks) T
-// that passed, gates the innovation at (1 + skipped_ticks) max_step, and counts the
-// skipped releases as ticks without a sample: a stall as long as
+// that passed, gates the innovation at (1 + skipped_ticks) max_step, corrects only the
+// position with it -- it says when the samples were taken (the boom held on its valves
+// meanwhile) more than how fast the joint moves, and near-deadbeat gains (a 1 kHz
+// bandwidth run at 100 Hz) would turn it into a velocity that sends every later
+// prediction past max_step -- and counts the skipped releases as ticks without a sample: a stall as long as
 // reacquire_after_missed re-seeds from the next sample, as a sensor gap does.
 // Otherwise the sample after a stall sits many periods' motion from a one-period
 // prediction, every later sample is refused, and the joint is lost.
@@ -198,6 +201,7 @@ class JointEstimator {
     const std::uint32_t skipped =
         skipped_ticks < config_.reacquire_after_missed ? skipped_ticks : config_.reacquire_after_missed;
     const S periods = S(1) + static_cast<S>(skipped);
+    const S one_period = skipped == 0U ? S(1) : S(0);
     const S T = dt_s * periods;  // time since the previous tick
     const S half_T2 = S(0.5) * T * T;
     for (int i = 0; i < N; ++i) {
@@ -250,9 +254,10 @@ class JointEstimator {
       lost_ = lost_now ? (lost_ | bit) : (lost_ & ~bit);
       const AbgGains<S>& g = gains_[u];
       const S rr = accept ? r : S(0);
+      const S rate_r = rr * one_period;  // after a stall: the position only (see above)
       state_.q[i] = reacquire ? y : q_pred + g.alpha * rr;
-      state_.qd[i] = reacquire ? S(0) : qd_pred + beta_over_T_[u] * rr;
-      state_.qdd[i] = reacquire ? S(0) : qdd_pred + two_gamma_over_T2_[u] * rr;
+      state_.qd[i] = reacquire ? S(0) : qd_pred + beta_over_T_[u] * rate_r;
+      state_.qdd[i] = reacquire ? S(0) : qdd_pred + two_gamma_over_T2_[u] * rate_r;
     }
     rep.lost = lost_;
     for (int i = 0; i < N; ++i) {
