@@ -9,7 +9,11 @@
 # The machine file is config/f450_boom.toml with the [control] kp and kd scaled by
 # GAIN_SCALE (default 1): the paper's gains are tuned for 1 kHz, and the PD loop of
 # the light joints (bucket, upper boom) goes unstable at a few hundred Hz, the rate
-# an emulated guest can keep; run-fault-matrix.sh passes rate / 1000.
+# an emulated guest can keep; run-fault-matrix.sh passes rate / 1000. The estimator's
+# [control.estimator] bandwidth scales the same way: the file's 50 Hz at 1 kHz is
+# w0 T = 0.31; at 100 Hz it would be w0 T = pi, near-deadbeat gains that turn the
+# guest's sample-timing jitter into velocity noise and refused "jumps" (a HOLD in
+# mid-move, 126 samples refused, in one run).
 # OVERRUN_WINDOW (default: the file's) replaces [control.fault] overrun_window_ticks:
 # the window is meant as a time (1000 ticks = 1 s at 1 kHz), and at 100 Hz 1000 ticks
 # would gather an emulator's scheduling hiccups over 10 s into a "burst".
@@ -63,7 +67,7 @@ cp "$sim_bin" "$stage/fm/boomrt"
 cp "$ecu_bin" "$stage/fm/boomrt-ecu"
 cp "$act_bin" "$stage/fm/fm-act"
 awk -v k="$gain_scale" -v w="$window" '
-  /^(kp|kd) = \[/ {
+  /^(kp|kd|bandwidth) = \[/ {
     line = $0; sub(/\].*/, "", line); head = line; sub(/\[.*/, "", head); sub(/^[^[]*\[/, "", line)
     n = split(line, v, ","); out = head "["
     for (i = 1; i <= n; ++i) out = out (i > 1 ? ", " : "") sprintf("%.1f", v[i] * k)
@@ -76,7 +80,7 @@ awk -v k="$gain_scale" -v w="$window" '
     print "overrun_window_ticks = " w "  # the HIL rate'"'"'s 1 s (tests/hil/build-fault-initramfs.sh)"; next
   }
   { print }' "$root/config/f450_boom.toml" >"$stage/fm/f450_boom.toml"
-grep -E '^(kp|kd|overrun_window_ticks|input_max_age_ticks) = ' "$stage/fm/f450_boom.toml" >&2
+grep -E '^(kp|kd|bandwidth|overrun_window_ticks|input_max_age_ticks) = ' "$stage/fm/f450_boom.toml" >&2
 cp "$here"/fault-matrix/cases/*.toml "$stage/fm/cases/"
 cp "$here/fault-matrix/judge-case.awk" "$stage/fm/"
 cp "$here/fault-matrix/guest-fault-matrix.sh" "$stage/init"
