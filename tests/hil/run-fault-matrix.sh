@@ -124,7 +124,7 @@ results_md="$build/fault-matrix/RESULTS.md"
   echo "\`$(hostname)\` ($(nproc) CPUs, $(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n 1)):"
   echo "guest Debian arm64 kernel $KERNEL_VERSION under qemu-system-aarch64 TCG (cortex-a72, 2 vCPUs, 1 GiB),"
   echo "\`boomrt sim --can vcan0\` (the plant, vCPU 0) and \`boomrt-ecu --can vcan0 --cpu 1\` (SCHED_FIFO, locked memory${no_rt:+: no, --no-rt}) as two processes at ${rate} Hz"
-  echo "(config/f450_boom.toml with kp and kd x ${gain_scale} and overrun_window_ticks = ${window}, 1 s)."
+  echo "(config/f450_boom.toml with kp, kd and the estimator bandwidth x ${gain_scale}, overrun_window_ticks = ${window} (1 s), input_max_age_ticks = 2)."
   echo "VM ${vm_s} s, whole run ${total_s} s. Result: ${result:-none}."
   echo
   echo "Detection: the first ControllerStatus (10 Hz, and on every change of state) the plant saw with the ECU not running after the fault"
