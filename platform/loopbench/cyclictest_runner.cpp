@@ -94,7 +94,9 @@ bool parse_cyclictest_output(const std::string& text, CyclictestResult& out) {
     std::uint64_t seen = 0;
     for (std::size_t us = 0; us < hist.size(); ++us) {
       seen += hist[us];
-      if (seen >= rank) return static_cast<double>(us) + 0.5;
+      // Never past the maximum cyclictest printed (also whole microseconds): a rank
+      // in the top bucket reads as that maximum, so min <= p50 <= ... <= max holds.
+      if (seen >= rank) return std::fmin(static_cast<double>(us) + 0.5, static_cast<double>(max_us));
     }
     return static_cast<double>(max_us);
   };

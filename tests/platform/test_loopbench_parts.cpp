@@ -99,6 +99,26 @@ TEST(Cyclictest, HistogramPercentilesByNearestRank) {
   EXPECT_DOUBLE_EQ(r.latency.p999_us, 15000);  // rank 100 is the overflow: read as max
 }
 
+// The top bucket holds the maximum: its midpoint would read above the maximum
+// cyclictest printed, so a percentile there reads as that maximum (order kept).
+TEST(Cyclictest, APercentileInTheTopBucketIsTheMaximum) {
+  const char* out =
+      "# Histogram\n"
+      "000004 000090\n"
+      "000056 000010\n"
+      "# Total: 000000100\n"
+      "# Min Latencies: 00004\n"
+      "# Avg Latencies: 00009\n"
+      "# Max Latencies: 00056\n"
+      "# Histogram Overflows: 00000\n";
+  CyclictestResult r;
+  ASSERT_TRUE(parse_cyclictest_output(out, r)) << r.error;
+  EXPECT_DOUBLE_EQ(r.latency.p50_us, 4.5);
+  EXPECT_DOUBLE_EQ(r.latency.p99_us, 56);
+  EXPECT_DOUBLE_EQ(r.latency.p999_us, 56);
+  EXPECT_LE(r.latency.p999_us, r.latency.max_us);
+}
+
 TEST(Cyclictest, OutputWithoutHistogramIsAnError) {
   CyclictestResult r;
   EXPECT_FALSE(parse_cyclictest_output("cyclictest: invalid option -- 'n'\nUsage:\n", r));
