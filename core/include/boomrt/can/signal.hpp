@@ -53,10 +53,9 @@ constexpr std::uint64_t get_bits(const Payload& d, unsigned start, unsigned leng
 // Raw value of a signal, sign-extended when the signal is signed.
 constexpr std::int64_t get_raw(const Payload& d, const SignalSpec& s) {
   const std::uint64_t u = get_bits(d, s.start_bit, s.length);
-  if (s.is_signed && ((u >> (s.length - 1U)) & 1U) != 0) {
-    return static_cast<std::int64_t>(u) - (std::int64_t{1} << s.length);
-  }
-  return static_cast<std::int64_t>(u);
+  // Arithmetic, not a branch on the sign: the same instructions for every value.
+  const std::uint64_t negative = static_cast<std::uint64_t>(s.is_signed) & ((u >> (s.length - 1U)) & 1U);
+  return static_cast<std::int64_t>(u - ((negative << (s.length - 1U)) << 1U));
 }
 
 constexpr void put_raw(Payload& d, const SignalSpec& s, std::int64_t raw) {

@@ -232,9 +232,10 @@ class Executive {
     // 2. Fault state machine.
     control::FaultInput fin;
     // Valid: every joint has an accepted sample younger than input_max_age_ticks.
-    fin.input_valid = out.estimator.status == control::EstimatorStatus::kOk ||
-                      (out.estimator.status == control::EstimatorStatus::kPredicted &&
-                       out.estimator.oldest_sample_ticks < config_.fault.input_max_age_ticks);
+    // (| and &, not || and &&: no branch, the same instructions every tick.)
+    fin.input_valid = (out.estimator.status == control::EstimatorStatus::kOk) |
+                      ((out.estimator.status == control::EstimatorStatus::kPredicted) &
+                       (out.estimator.oldest_sample_ticks < config_.fault.input_max_age_ticks));
     fin.overrun = in.overrun;
     fin.reset_request = in.reset_request;
     fin.external_fault = out.estimator.status == control::EstimatorStatus::kLost ? control::FaultCause::kEstimatorLost
@@ -315,10 +316,13 @@ class Executive {
                                     ? gravity_in_frame0(boom.gravity_mps2, lean_roll, lean_pitch, boom.mount_yaw_rad)
                                     : base.gravity_mps2;
     const VecN<S, N> g = gravity_torques(boom, data_, x.q, control_base.gravity_mps2);
+    // The tracking effort too, in every state (used in kTrack only): the tick's cost
+    // does not depend on the state.
+    const VecN<S, N> tracking = track_effort(out.reference, x, g, control_base);
     VecN<S, N> effort = VecN<S, N>::Zero();
     switch (out.fault.actuation) {
       case control::Actuation::kTrack:
-        effort = track_effort(out.reference, x, g, control_base);
+        effort = tracking;
         out.mode = can::CommandMode::kEffort;
         break;
       case control::Actuation::kHoldPosition:

@@ -122,9 +122,10 @@ namespace detail {
 template <typename S>
 S pseudo_angle(S y, S x) {
   const S sum = std::fabs(x) + std::fabs(y);
-  const S r = y / (sum > S(0) ? sum : S(1));  // in [-1, 1]; 0 for a zero vector
-  const S behind = std::signbit(y) ? S(-2) - r : S(2) - r;
-  return x >= S(0) || !(sum > S(0)) ? r : behind;
+  const bool nonzero = sum > S(0);
+  const S r = y / boomrt::detail::select_by_mask(nonzero, sum, S(1));  // in [-1, 1]; 0 for a zero vector
+  const S behind = boomrt::detail::select_by_mask(std::signbit(y), S(-2) - r, S(2) - r);
+  return boomrt::detail::select_by_mask((x >= S(0)) | !nonzero, r, behind);
 }
 
 // Signed distance of a point (truck axes, ground plane) inside the wheel polygon:
@@ -260,10 +261,11 @@ void fill_applied_force_angle(const TruckModel<S>& m, const Wrench<S>& cg_wrench
 
 template <typename S>
 void fill_imminent(const StabilityThresholds<S>& thr, Stability<S>& st) {
-  st.tip_over_imminent = st.tip_over || st.applied_tip_over || st.min_load_ratio < thr.min_load_ratio ||
-                         st.cop_margin_m < thr.min_cop_margin_m ||
-                         st.force_angle_Nrad < thr.min_force_angle_Nrad ||
-                         st.applied_force_angle_Nrad < thr.min_force_angle_Nrad;
+  // | on bools, not ||: no branches, the same instructions for every input.
+  st.tip_over_imminent = st.tip_over | st.applied_tip_over | (st.min_load_ratio < thr.min_load_ratio) |
+                         (st.cop_margin_m < thr.min_cop_margin_m) |
+                         (st.force_angle_Nrad < thr.min_force_angle_Nrad) |
+                         (st.applied_force_angle_Nrad < thr.min_force_angle_Nrad);
 }
 
 }  // namespace detail
@@ -289,14 +291,12 @@ bool applied_centre_of_pressure(const TruckModel<S>& m, const Wrench<S>& w,
   total_load_N = -w.force_N.z() - m.vehicle_mass_kg * gz;
   const S my = w.moment_Nm.y() + h * (w.force_N.x() + m.sprung_mass_kg * gravity_mps2.x()) - gz * sum_xm;
   const S mx = -w.moment_Nm.x() + h * (w.force_N.y() + m.sprung_mass_kg * gravity_mps2.y()) - gz * sum_ym;
-  if (!(total_load_N > S(0))) {
-    cop_x_m = S(0);
-    cop_y_m = S(0);
-    return false;
-  }
-  cop_x_m = my / total_load_N;
-  cop_y_m = mx / total_load_N;
-  return true;
+  // Selects, not a branch around the divisions: the same work for every input.
+  const bool pressed = total_load_N > S(0);
+  const S divisor = boomrt::detail::select_by_mask(pressed, total_load_N, S(1));
+  cop_x_m = boomrt::detail::select_by_mask(pressed, my / divisor, S(0));
+  cop_y_m = boomrt::detail::select_by_mask(pressed, mx / divisor, S(0));
+  return pressed;
 }
 
 // How far inside the wheel polygon the centre of pressure of a wrench's ground
@@ -306,9 +306,10 @@ bool applied_centre_of_pressure(const TruckModel<S>& m, const Wrench<S>& w,
 template <typename S>
 S applied_cop_margin(const TruckModel<S>& m, const Wrench<S>& w, const Vec3<S>& gravity_mps2) {
   S x = S(0), y = S(0), total = S(0);
-  if (!applied_centre_of_pressure(m, w, gravity_mps2, x, y, total)) return -std::numeric_limits<S>::max();
+  const bool pressed = applied_centre_of_pressure(m, w, gravity_mps2, x, y, total);
   Edge edge = Edge::kNone;
-  return detail::polygon_margin(m, x, y, edge);
+  const S margin = detail::polygon_margin(m, x, y, edge);  // of (0, 0) when not pressed: unused
+  return boomrt::detail::select_by_mask(pressed, margin, -std::numeric_limits<S>::max());
 }
 
 // Stability of the present tick from measured or simulated wheel loads, with the
@@ -338,7 +339,9 @@ Stability<S> evaluate_stability(const TruckModel<S>& m, const WheelLoads<S>& loa
     sn += loads.load_N[i];
   }
   const bool valid = sn > S(0);
-  detail::fill_load_measures(m, loads, valid ? sx / sn : S(0), valid ? sy / sn : S(0), valid, st);
+  const S sn_divisor = boomrt::detail::select_by_mask(valid, sn, S(1));
+  detail::fill_load_measures(m, loads, boomrt::detail::select_by_mask(valid, sx / sn_divisor, S(0)),
+                             boomrt::detail::select_by_mask(valid, sy / sn_divisor, S(0)), valid, st);
   const S min_moment_Nm =
       detail::min_force_angle(detail::loaded_edge_force_angles(m, loads, cg_wrench, gravity_mps2),
                               st.force_angle_rad, st.force_angle_Nrad, st.critical_edge,
