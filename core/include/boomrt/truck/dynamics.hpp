@@ -16,7 +16,6 @@
 // with an O(h) error and no secular drift when the dampers are zero.
 #include <cstdint>
 
-#include "boomrt/core/atan2_fixed_cost.hpp"  // select_by_mask
 #include "boomrt/truck/body_forces.hpp"
 #include "boomrt/truck/model.hpp"
 #include "boomrt/truck/state.hpp"
@@ -78,7 +77,7 @@ void corner_forces(const TruckModel<S>& m, const TruckState<S>& s, const TruckIn
     const S tire_N = elastic_N + m.tire_damping_Nspm[i] * (in.road_rate_mps[i] - s.wheel_rate_mps[i]);
     const bool touching = elastic_N > S(0);
     loads.lifted[i] = !touching;
-    loads.load_N[i] = boomrt::detail::select_by_mask(touching & (tire_N > S(0)), tire_N, S(0));  // no branch
+    loads.load_N[i] = (touching & (tire_N > S(0))) ? tire_N : S(0);  // &, not &&: no branch
     loads.total_N += loads.load_N[i];
   }
 }

@@ -122,10 +122,9 @@ namespace detail {
 template <typename S>
 S pseudo_angle(S y, S x) {
   const S sum = std::fabs(x) + std::fabs(y);
-  const bool nonzero = sum > S(0);
-  const S r = y / boomrt::detail::select_by_mask(nonzero, sum, S(1));  // in [-1, 1]; 0 for a zero vector
-  const S behind = boomrt::detail::select_by_mask(std::signbit(y), S(-2) - r, S(2) - r);
-  return boomrt::detail::select_by_mask((x >= S(0)) | !nonzero, r, behind);
+  const S r = y / (sum > S(0) ? sum : S(1));  // in [-1, 1]; 0 for a zero vector
+  const S behind = std::signbit(y) ? S(-2) - r : S(2) - r;
+  return x >= S(0) || !(sum > S(0)) ? r : behind;
 }
 
 // Signed distance of a point (truck axes, ground plane) inside the wheel polygon:
