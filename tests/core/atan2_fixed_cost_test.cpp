@@ -86,7 +86,11 @@ TEST(Atan2FixedCost, DoubleWithin3e16OfTrueAndOneUlpOfLibmOverAllOctantsAndMagni
   ASSERT_GE(n, 1000000);
   RecordProperty("worst_abs_error_vs_long_double", sci(w.vs_true));
   RecordProperty("worst_abs_error_vs_libm", sci(w.vs_libm));
-  EXPECT_LE(w.vs_true, 3e-16) << "at y=" << w.y << " x=" << w.x;
+  // Where long double is double (armhf), the "true" value is libm's double and the
+  // bound is libm's (below); elsewhere it carries more digits than double.
+  constexpr bool kLongDoubleIsWider = std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+  EXPECT_LE(w.vs_true, kLongDoubleIsWider ? 3e-16 : 2 * std::numeric_limits<double>::epsilon())
+      << "at y=" << w.y << " x=" << w.x;
   // Both within about half an ulp of the truth can round apart: one ulp of pi.
   EXPECT_LE(w.vs_libm, 2 * std::numeric_limits<double>::epsilon());
 }
