@@ -35,13 +35,14 @@
 // A jump while samples keep arriving is still refused.
 // A tick that follows skipped_ticks releases the loop skipped (a stalled ECU: the
 // deadline overruns of the period) predicts over the whole (1 + skipped_ticks) T
-// that passed, gates the innovation at (1 + skipped_ticks) max_step, corrects only the
-// position with it -- it says when the samples were taken (the boom held on its valves
-// meanwhile) more than how fast the joint moves, and near-deadbeat gains (a 1 kHz
-// bandwidth run at 100 Hz) would turn it into a velocity that sends every later
-// prediction past max_step -- and counts the skipped releases as ticks without a sample: a stall as long as
+// that passed, gates the innovation at (1 + skipped_ticks) max_step, and counts the
+// skipped releases as ticks without a sample, so a stall as long as
 // reacquire_after_missed re-seeds from the next sample, as a sensor gap does.
-// Otherwise the sample after a stall sits many periods' motion from a one-period
+// That tick's innovation corrects the position only: it says when the samples were
+// taken (the boom held on its valves meanwhile) more than how fast the joint moves,
+// and near-deadbeat gains (a 1 kHz bandwidth run at 100 Hz) would turn it into a
+// velocity that sends every later prediction past max_step.
+// Without this the sample after a stall sits many periods' motion from a one-period
 // prediction, every later sample is refused, and the joint is lost.
 #include <cmath>
 #include <cstdint>
