@@ -24,21 +24,18 @@ ecu::ExecutiveConfig<double, N> executive_config_from(const MachineConfig<N>& ma
     if (c.qd_max[k] > 0) e.reference.qd_max[i] = c.qd_max[k];
     if (c.qdd_max[k] > 0) e.reference.qdd_max[i] = c.qdd_max[k];
   }
-  e.estimator.max_consecutive_rejects = c.estimator_max_rejects;
-  e.estimator.reacquire_after_missed = c.estimator_reacquire_after_missed;
   e.envelope.warning_margin = c.warning_margin;
   e.envelope.limit_margin = c.limit_margin;
   e.envelope_lookahead_s = c.lookahead;
-  e.fault = c.fault;
+  // Every threshold the file states in seconds becomes ticks of this period here, so
+  // the loop rate changes no reaction time.
+  control::apply_reaction_times(c.reaction, dt_s, e.fault, e.estimator);
   for (int i = 0; i < N; ++i) e.supervision.tracking_error_max[i] = c.tracking_error_max[static_cast<std::size_t>(i)];
   e.supervision.tracking_time_s = c.tracking_time;
   e.supervision.saturation_time_s = c.saturation_time;
-  const double hold_ticks = std::ceil(c.supervision_hold_time / dt_s - 1e-9);
-  e.fault.supervision_hold_ticks = hold_ticks < 1 ? 1U : static_cast<std::uint32_t>(std::fmin(hold_ticks, 4.0e9));
+  e.fault.supervision_hold_ticks = control::ticks_covering(c.supervision_hold_time, dt_s);
   // [sensors.tilt] hold_after [s]: the attitude invalid this long in RUN -> HOLD.
-  const double attitude_ticks = std::ceil(machine.tilt.hold_after_s / dt_s - 1e-9);
-  e.fault.attitude_stale_after_ticks =
-      attitude_ticks < 1 ? 1U : static_cast<std::uint32_t>(std::fmin(attitude_ticks, 4.0e9));
+  e.fault.attitude_stale_after_ticks = control::ticks_covering(machine.tilt.hold_after_s, dt_s);
   e.stability = machine.stability;
 
   // Payload: the estimator takes one sample per JointEfforts period; times in the

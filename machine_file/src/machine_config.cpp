@@ -199,17 +199,46 @@ bool optional_positive(TomlReader& r, const toml::table& t, int line, const std:
   return t.get(key) == nullptr || r.positive(t, line, path, key, out);
 }
 
+// A key of the tick-count era, renamed when the thresholds became seconds: named
+// with its replacement (the old value at 1 kHz), not refused as merely unknown.
+struct RenamedTickKey {
+  const char* old_key;
+  const char* new_key;
+};
+
+bool refuse_tick_keys(TomlReader& r, const toml::table& t, const std::string& path,
+                      std::initializer_list<RenamedTickKey> renamed) {
+  for (const RenamedTickKey& k : renamed) {
+    const toml::node* n = t.get(k.old_key);
+    if (n == nullptr) continue;
+    std::string was;
+    if (const auto* v = n->as_integer()) was = " (" + std::to_string(v->get()) + " ticks at 1 kHz = " +
+                                               fmt_short(static_cast<double>(v->get()) * 1e-3) + " s)";
+    return r.fail(n, key_path(path, k.old_key),
+                  std::string("thresholds are in seconds now: use ") + k.new_key + " [s]" + was);
+  }
+  return true;
+}
+
+// A duration [s]: positive and finite, or absent (the default stands).
+bool optional_seconds(TomlReader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+                      double& out) {
+  return t.get(key) == nullptr || r.positive(t, line, path, key, out);
+}
+
 template <int N>
 bool read_control_estimator(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "estimator", false);
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.estimator";
-  return r.only_keys(*t, path, {"bandwidth", "max_step", "max_rejects", "reacquire_after_missed"}) &&
+  control::ReactionTimes& rt = c.reaction;
+  return refuse_tick_keys(r, *t, path, {{"max_rejects", "lost_after"}, {"reacquire_after_missed", "reacquire_after"}}) &&
+         r.only_keys(*t, path, {"bandwidth", "max_step", "lost_after", "reacquire_after"}) &&
          positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) &&
          positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) &&
-         r.ticks(*t, path, "max_rejects", c.estimator_max_rejects) &&
-         r.ticks(*t, path, "reacquire_after_missed", c.estimator_reacquire_after_missed);
+         optional_seconds(r, *t, line, path, "lost_after", rt.estimator_lost_after_s) &&
+         optional_seconds(r, *t, line, path, "reacquire_after", rt.estimator_reacquire_after_s);
 }
 
 template <int N>
@@ -295,41 +324,64 @@ bool read_control_payload(TomlReader& r, const toml::table& control, int control
 template <int N>
 bool read_control_fault(TomlReader& r, const toml::table& control, int control_line, ControlSection<N>& c) {
   const toml::table* t = r.table(control, control_line, "control", "fault", false);
-  if (t == nullptr) return true;
   const std::string path = "control.fault";
-  control::FaultConfig& f = c.fault;
-  if (!(r.only_keys(*t, path, {"startup_timeout_ticks", "init_valid_ticks", "stale_after_ticks",
-                               "recover_valid_ticks", "hold_max_ticks", "overrun_window_ticks", "overrun_limit",
-                               "input_max_age_ticks"}) &&
-        r.ticks(*t, path, "startup_timeout_ticks", f.startup_timeout_ticks) &&
-        r.ticks(*t, path, "init_valid_ticks", f.init_valid_ticks) &&
-        r.ticks(*t, path, "stale_after_ticks", f.stale_after_ticks) &&
-        r.ticks(*t, path, "recover_valid_ticks", f.recover_valid_ticks) &&
-        r.ticks(*t, path, "hold_max_ticks", f.hold_max_ticks) &&
-        r.ticks(*t, path, "overrun_window_ticks", f.overrun_window_ticks,
-              control::FaultMonitor::kMaxOverrunWindowTicks) &&
-        r.ticks(*t, path, "overrun_limit", f.overrun_limit) &&
-        r.ticks(*t, path, "input_max_age_ticks", f.input_max_age_ticks))) {
-    return false;
+  control::ReactionTimes& rt = c.reaction;
+  if (t != nullptr) {
+    const int line = toml_line(*t);
+    if (!(refuse_tick_keys(r, *t, path,
+                           {{"startup_timeout_ticks", "startup_timeout"},
+                            {"init_valid_ticks", "init_valid_time"},
+                            {"stale_after_ticks", "stale_after"},
+                            {"recover_valid_ticks", "recover_valid_time"},
+                            {"hold_max_ticks", "hold_max"},
+                            {"overrun_window_ticks", "overrun_window"},
+                            {"input_max_age_ticks", "input_max_age"}}) &&
+          r.only_keys(*t, path, {"startup_timeout", "init_valid_time", "stale_after", "recover_valid_time", "hold_max",
+                                 "overrun_window", "overrun_limit", "input_max_age"}) &&
+          optional_seconds(r, *t, line, path, "startup_timeout", rt.startup_timeout_s) &&
+          optional_seconds(r, *t, line, path, "init_valid_time", rt.init_valid_s) &&
+          optional_seconds(r, *t, line, path, "stale_after", rt.stale_after_s) &&
+          optional_seconds(r, *t, line, path, "recover_valid_time", rt.recover_valid_s) &&
+          optional_seconds(r, *t, line, path, "hold_max", rt.hold_max_s) &&
+          optional_seconds(r, *t, line, path, "overrun_window", rt.overrun_window_s) &&
+          r.ticks(*t, path, "overrun_limit", rt.overrun_limit, control::FaultMonitor::kMaxOverrunWindowTicks) &&
+          (t->get("input_max_age") == nullptr ||
+           r.non_negative(*t, line, path, "input_max_age", rt.input_max_age_s)))) {
+      return false;
+    }
   }
-  // The estimator's count of ticks without a sample stops at reacquire_after_missed
-  // ([control.estimator] is read first): a longer age would never call input stale.
-  if (f.input_max_age_ticks > c.estimator_reacquire_after_missed) {
-    const toml::node* n = t->get("input_max_age_ticks");
-    return r.fail(n, key_path(path, "input_max_age_ticks"),
-                  "must not exceed control.estimator.reacquire_after_missed (" +
-                      std::to_string(c.estimator_reacquire_after_missed) + ")");
+  // The rules that hold at every rate, in seconds, blamed on the key that breaks
+  // them (or the table, when both keys took their defaults). What depends on the rate
+  // (the overrun window's 4096 ticks, overrun_limit within the window's ticks) the
+  // executive checks when it is configured for its period.
+  const auto blame = [&](const char* key, const char* otherwise, const std::string& message) {
+    const toml::node* n = t == nullptr ? nullptr : t->get(key);
+    if (n == nullptr && t != nullptr) {
+      key = otherwise;
+      n = t->get(key);
+    }
+    if (n != nullptr) return r.fail(n, key_path(path, key), message);
+    return r.fail(t != nullptr ? toml_line(*t) : control_line, key_path(path, key), message);
+  };
+  // The estimator's count of ticks without a sample stops at reacquire_after
+  // ([control.estimator] is read first): an age at or beyond it would never call input stale.
+  if (!(rt.input_max_age_s < rt.estimator_reacquire_after_s)) {
+    return blame("input_max_age", "input_max_age",
+                 "input_max_age (" + fmt_short(rt.input_max_age_s) +
+                     " s) must be below control.estimator.reacquire_after (" +
+                     fmt_short(rt.estimator_reacquire_after_s) + " s)");
   }
-  // The state machine's own consistency rules, blamed on the key that breaks them.
-  const control::FaultConfigError e = control::validate(f);
-  if (e == control::FaultConfigError::kOk) return true;
-  const char* key = e == control::FaultConfigError::kOverrunLimitTooLarge   ? "overrun_limit"
-                    : e == control::FaultConfigError::kInitNotBeforeTimeout ? "init_valid_ticks"
-                                                                            : "overrun_window_ticks";
-  if (t->get(key) == nullptr) key = e == control::FaultConfigError::kInitNotBeforeTimeout ? "startup_timeout_ticks"
-                                                                                         : "overrun_window_ticks";
-  const toml::node* n = t->get(key);
-  return r.fail(n ? toml_line(*n) : toml_line(*t), key_path(path, key), control::to_string(e));
+  if (!(rt.init_valid_s < rt.startup_timeout_s)) {
+    return blame("init_valid_time", "startup_timeout",
+                 "init_valid_time (" + fmt_short(rt.init_valid_s) + " s) must be below startup_timeout (" +
+                     fmt_short(rt.startup_timeout_s) + " s): RUN could never be reached");
+  }
+  if (rt.overrun_window_s > 4.096) {
+    return blame("overrun_window", "overrun_window",
+                 "must be at most 4.096 s (the fault monitor keeps 4096 ticks of overruns: 4.096 s at 1 kHz), got " +
+                     fmt_short(rt.overrun_window_s) + " s");
+  }
+  return true;
 }
 
 template <int N>

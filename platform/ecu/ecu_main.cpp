@@ -210,8 +210,9 @@ int main(int argc, char** argv) {
   }
   const ecu::ExecutiveConfigError ce = node->configure(*model, *truck_model, ecfg, addressing, clock.now_us());
   if (ce != ecu::ExecutiveConfigError::kOk) {
-    std::fprintf(stderr, "boomrt-ecu: %s: executive configuration: %s\n", opt.config_path.c_str(),
-                 ecu::to_string(ce));
+    std::fprintf(stderr, "boomrt-ecu: %s: executive configuration: %s%s%s\n", opt.config_path.c_str(),
+                 ecu::to_string(ce), ce == ecu::ExecutiveConfigError::kFault ? ": [control.fault] at this --rate: " : "",
+                 ce == ecu::ExecutiveConfigError::kFault ? control::to_string(control::validate(ecfg.fault)) : "");
     return config::kConfigExitCode;
   }
   std::fprintf(stderr, "boomrt-ecu: controller %s\n", ecu::to_string(ecfg.controller));

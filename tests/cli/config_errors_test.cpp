@@ -210,24 +210,24 @@ TEST(ConfigErrors, EffortLimitsAndEstimatorPerJoint) {
   const std::string text2 = edited("bandwidth = [50.0, 50.0, 50.0,", "bandwidth = [50.0, 50.0, 0.0,");
   expect_config_error("bandwidth", text2, line_of(text2, "bandwidth = [50.0, 50.0, 0.0,"),
                       "control.estimator.bandwidth[2]", "must be positive (got 0)");
-  const std::string text3 = edited("max_rejects = 50", "max_rejects = 0");
-  expect_config_error("max_rejects", text3, line_of(text3, "max_rejects = 0"), "control.estimator.max_rejects",
-                      "must be an integer in [1, 100000000] (got 0)");
+  const std::string text3 = edited("lost_after = 0.05", "lost_after = 0");
+  expect_config_error("lost_after", text3, line_of(text3, "lost_after = 0"), "control.estimator.lost_after",
+                      "must be positive");
   const std::string text4 = edited("qd_max = [0.5, 0.5, 0.5, 0.2, 0.5]", "qd_max = [0.5, 0.5, 0.5, 0.2]");
   expect_config_error("qd_max", text4, line_of(text4, "qd_max = [0.5, 0.5, 0.5, 0.2]"), "control.reference.qd_max",
                       "expected 5 numbers, got 4");
   const std::string text5 = edited("max_step = [0.05,", "max_stepp = [0.05,");
   expect_config_error("estimator_unknown", text5, line_of(text5, "max_stepp"), "control.estimator.max_stepp",
-                      "unknown key (allowed here: bandwidth, max_step, max_rejects, reacquire_after_missed)");
+                      "unknown key (allowed here: bandwidth, max_step, lost_after, reacquire_after)");
 }
 
-TEST(ConfigErrors, InputAgeMustBeATickCountWithinTheEstimatorsMissedCount) {
-  const std::string text = edited("input_max_age_ticks = 1", "input_max_age_ticks = 6");
-  expect_config_error("input_age_long", text, line_of(text, "input_max_age_ticks = 6"), "control.fault.input_max_age_ticks",
-                      "must not exceed control.estimator.reacquire_after_missed (5)");
-  const std::string text2 = edited("input_max_age_ticks = 1", "input_max_age_ticks = 0");
-  expect_config_error("input_age_zero", text2, line_of(text2, "input_max_age_ticks = 0"),
-                      "control.fault.input_max_age_ticks", "must be an integer in [1, 100000000] (got 0)");
+TEST(ConfigErrors, InputAgeMustBeBelowTheEstimatorsReacquireTime) {
+  const std::string text = edited("input_max_age = 0.0", "input_max_age = 0.005");
+  expect_config_error("input_age_long", text, line_of(text, "input_max_age = 0.005"), "control.fault.input_max_age",
+                      "input_max_age (0.005 s) must be below control.estimator.reacquire_after (0.005 s)");
+  const std::string text2 = edited("input_max_age = 0.0", "input_max_age = -0.001");
+  expect_config_error("input_age_negative", text2, line_of(text2, "input_max_age = -0.001"),
+                      "control.fault.input_max_age", "must not be negative");
 }
 
 TEST(ConfigErrors, EnvelopeWarningMustExceedTheLimit) {
@@ -239,22 +239,35 @@ TEST(ConfigErrors, EnvelopeWarningMustExceedTheLimit) {
                       "must not be negative");
 }
 
-TEST(ConfigErrors, FaultTimesAreWholeTicksAndConsistent) {
-  const std::string text = edited("hold_max_ticks = 500", "hold_max_ticks = 0.5");
-  expect_config_error("hold_max", text, line_of(text, "hold_max_ticks = 0.5"), "control.fault.hold_max_ticks",
-                      "expected an integer (ticks), got a number");
-  const std::string text2 = edited("init_valid_ticks = 20", "init_valid_ticks = 3000");
-  expect_config_error("init_valid", text2, line_of(text2, "init_valid_ticks = 3000"), "control.fault.init_valid_ticks",
-                      "fault init_valid_ticks must be below startup_timeout_ticks");
-  const std::string text3 = edited("overrun_limit = 5", "overrun_limit = 2000");
-  expect_config_error("overrun_limit", text3, line_of(text3, "overrun_limit = 2000"), "control.fault.overrun_limit",
-                      "fault overrun_limit exceeds overrun_window_ticks");
-  const std::string text4 = edited("overrun_window_ticks = 1000", "overrun_window_ticks = 5000");
-  expect_config_error("overrun_window", text4, line_of(text4, "overrun_window_ticks = 5000"),
-                      "control.fault.overrun_window_ticks", "must be an integer in [1, 4096] (got 5000)");
-  const std::string text5 = edited("hold_max_ticks = 500", "hold_max_ticks = 500\nstale_ticks = 3");
-  expect_config_error("fault_unknown", text5, line_of(text5, "stale_ticks = 3"), "control.fault.stale_ticks",
+TEST(ConfigErrors, FaultTimesAreSecondsAndConsistent) {
+  const std::string text = edited("hold_max = 0.5", "hold_max = 0");
+  expect_config_error("hold_max", text, line_of(text, "hold_max = 0"), "control.fault.hold_max", "must be positive");
+  const std::string text2 = edited("init_valid_time = 0.020", "init_valid_time = 3.0");
+  expect_config_error("init_valid", text2, line_of(text2, "init_valid_time = 3.0"), "control.fault.init_valid_time",
+                      "init_valid_time (3 s) must be below startup_timeout (2 s): RUN could never be reached");
+  const std::string text3 = edited("overrun_limit = 5", "overrun_limit = 5000");
+  expect_config_error("overrun_limit", text3, line_of(text3, "overrun_limit = 5000"), "control.fault.overrun_limit",
+                      "must be an integer in [1, 4096] (got 5000)");
+  const std::string text4 = edited("overrun_window = 1.0", "overrun_window = 5.0");
+  expect_config_error("overrun_window", text4, line_of(text4, "overrun_window = 5.0"), "control.fault.overrun_window",
+                      "must be at most 4.096 s");
+  const std::string text5 = edited("hold_max = 0.5", "hold_max = 0.5\nstale_time = 3");
+  expect_config_error("fault_unknown", text5, line_of(text5, "stale_time = 3"), "control.fault.stale_time",
                       "unknown key");
+  const std::string text6 = edited("stale_after = 0.010", "stale_after = \"10 ms\"");
+  expect_config_error("stale_type", text6, line_of(text6, "stale_after = \"10 ms\""), "control.fault.stale_after",
+                      "got a string");
+}
+
+// A file of the tick-count era is refused with the key's replacement and its value
+// in seconds at 1 kHz, not as merely unknown.
+TEST(ConfigErrors, TickCountKeysNameTheirReplacementInSeconds) {
+  const std::string text = edited("stale_after = 0.010", "stale_after_ticks = 10");
+  expect_config_error("stale_ticks", text, line_of(text, "stale_after_ticks = 10"), "control.fault.stale_after_ticks",
+                      "thresholds are in seconds now: use stale_after [s] (10 ticks at 1 kHz = 0.01 s)");
+  const std::string text2 = edited("lost_after = 0.05", "max_rejects = 50");
+  expect_config_error("max_rejects", text2, line_of(text2, "max_rejects = 50"), "control.estimator.max_rejects",
+                      "use lost_after [s] (50 ticks at 1 kHz = 0.05 s)");
 }
 
 TEST(ConfigErrors, ControlSubTablesAreOptionalWithDocumentedDefaults) {
@@ -279,7 +292,7 @@ TEST(ConfigErrors, ControlSubTablesAreOptionalWithDocumentedDefaults) {
   EXPECT_EQ(e.reference.qd_max[3], 0.2);  // prismatic extension
   EXPECT_EQ(e.reference.qd_max[1], 0.5);
   EXPECT_EQ(e.envelope.warning_margin, 0.30);
-  EXPECT_EQ(e.fault.startup_timeout_ticks, 2000U);
+  EXPECT_EQ(e.fault.startup_timeout_ticks, 1000U);  // the default 2 s at this 2 ms period
   EXPECT_EQ(e.reference.q_max[3], model.q_max[3]);  // joint limits from the model
   EXPECT_EQ(e.pd.kd[4], 9000.0);
 }

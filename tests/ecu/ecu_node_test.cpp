@@ -244,7 +244,7 @@ TEST(EcuNode, StartUpWithoutSensorsNeverActuatesAndFaultsAfterTheConfiguredTimeo
   Rig rig;
   rig.sensors = false;
   const std::uint32_t timeout = rig.ecfg.fault.startup_timeout_ticks;
-  ASSERT_EQ(timeout, rig.cfg.control.fault.startup_timeout_ticks);
+  ASSERT_EQ(timeout, control::ticks_covering(rig.cfg.control.reaction.startup_timeout_s, 0.001));
   for (std::uint32_t k = 1; k < timeout; ++k) {
     rig.tick();
     ASSERT_EQ(rig.state(), control::SystemState::kInit) << "tick " << k;

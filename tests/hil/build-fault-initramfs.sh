@@ -55,7 +55,7 @@ cp "$sim_bin" "$stage/fm/boomrt"
 cp "$ecu_bin" "$stage/fm/boomrt-ecu"
 cp "$act_bin" "$stage/fm/fm-act"
 "$here/fault-matrix/guest-machine-file.sh" "$rate" >"$stage/fm/f450_boom.toml"
-grep -E '^(law|ct_natural_frequency|kp|kd|bandwidth|overrun_window_ticks|input_max_age_ticks) = ' "$stage/fm/f450_boom.toml" >&2
+grep -E '^(law|ct_natural_frequency|kp|kd|bandwidth|overrun_window|input_max_age|stale_after|lost_after) = ' "$stage/fm/f450_boom.toml" >&2
 cp "$here"/fault-matrix/cases/*.toml "$stage/fm/cases/"
 cp "$here/fault-matrix/judge-case.awk" "$stage/fm/"
 cp "$here/fault-matrix/guest-fault-matrix.sh" "$stage/init"

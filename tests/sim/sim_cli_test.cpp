@@ -201,10 +201,34 @@ TEST(SimFaults, LongSensorSilenceLatchesFaultAndTheBoomStops) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "fault");
   EXPECT_EQ(json_string(r.summary, "reaction"), "hold->fault");
-  // HOLD lasts hold_max_ticks (500 at 1 kHz) before the latch.
+  // HOLD lasts [control.fault] hold_max (0.5 s) before the latch.
   EXPECT_LE(json_number(r.summary, "detected_after_ms"), 50);
   EXPECT_TRUE(std::isnan(json_number(r.summary, "recovered_at_s")));  // latched: needs a reset
   EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
+}
+
+// The machine file's fault times are seconds: at 100 Hz the ECU holds, recovers and
+// latches after the same times as at 1 kHz (to within one 10 ms period), where tick
+// counts would have made every reaction ten times slower (a 0.7 s silence would only
+// have held: hold_max 500 ticks is 5 s at 100 Hz).
+TEST(SimFaults, TheLoopRateChangesNoReactionTime) {
+  const std::string short_file = write_temp("rate_short.toml", silence_scenario(1.0, 1.2));
+  const std::string long_file = write_temp("rate_long.toml", silence_scenario(1.0, 1.7));
+  for (const char* rate : {"1000", "100"}) {
+    // Computed torque: the file's PD gains are tuned for 1 kHz.
+    const std::string args = std::string(" --no-plots --controller computed-torque --rate ") + rate;
+    const SimResult s = sim("--scenario '" + short_file + "'" + args);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    EXPECT_EQ(json_string(s.summary, "reaction"), "hold") << rate << " Hz";
+    EXPECT_LE(json_number(s.summary, "detected_after_ms"), 10.0) << rate << " Hz: stale_after is 10 ms";
+    const double recovered = json_number(s.summary, "recovered_at_s");
+    EXPECT_GE(recovered, 1.2) << rate << " Hz";
+    EXPECT_LE(recovered, 1.2 + 0.005 + 0.01 + 1e-9) << rate << " Hz: recover_valid_time 5 ms, one period";
+    const SimResult l = sim("--scenario '" + long_file + "'" + args);
+    ASSERT_EQ(l.exit_code, 0) << l.err;
+    EXPECT_EQ(json_string(l.summary, "reaction"), "hold->fault") << rate << " Hz: hold_max is 0.5 s";
+    EXPECT_EQ(json_string(l.summary, "ecu_final_mode"), "fault") << rate << " Hz";
+  }
 }
 
 TEST(SimScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {

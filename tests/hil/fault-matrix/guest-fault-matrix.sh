@@ -37,22 +37,25 @@ ECU_RT=""; [ "$(cmdline_value boomrt_fm_no_rt)" = 1 ] && ECU_RT="--no-rt"
 echo "BOOMRT_HIL guest: $(uname -r), $(nproc) CPUs, vcan0 up, rate ${rate} Hz, margin ${margin_ms} ms"
 
 # The fault state machine's reaction times, from the machine file both programs run
-# ([control.fault], [control.estimator] max_rejects; the defaults of
-# control::FaultConfig where a key is absent). ControllerStatus goes out at 10 Hz
+# ([control.fault], [control.estimator] lost_after; the defaults of
+# control::ReactionTimes where a key is absent). ControllerStatus goes out at 10 Hz
 # (ecu::kEcuStatusPeriodUs), so the plant sees a state up to 100 ms late.
 key() {  # key() TABLE KEY DEFAULT
   v="$(awk -v t="[$1]" -v k="$2" '$0 ~ /^\[/ { in_t = ($1 == t) } in_t && $1 == k && $2 == "=" { print $3; exit }' /fm/f450_boom.toml)"
   echo "${v:-$3}"
 }
-STALE_TICKS="$(key control.fault stale_after_ticks 10)"
-# A sample may be input_max_age_ticks - 1 ticks old and still valid: the stale count
-# starts that much later.
-INPUT_AGE="$(key control.fault input_max_age_ticks 1)"
+# Times in seconds become ticks as the executive makes them (control::ReactionTimes):
+# rounded up, at least one; a sample's age counts whole periods on top of this tick.
+ticks_of_s() { awk -v s="$1" -v r="$rate" 'BEGIN { t = s * r - 1e-9; n = int(t); if (n < t) n++; if (n < 1) n = 1; print n }'; }
+age_ticks_of_s() { awk -v s="$1" -v r="$rate" 'BEGIN { print 1 + int(s * r + 1e-9) }'; }
+STALE_TICKS="$(ticks_of_s "$(key control.fault stale_after 0.01)")"
+# A sample may be input_max_age old and still valid: the stale count starts that much later.
+INPUT_AGE="$(age_ticks_of_s "$(key control.fault input_max_age 0)")"
 STALE_TICKS=$((STALE_TICKS + INPUT_AGE - 1))
-STARTUP_TICKS="$(key control.fault startup_timeout_ticks 2000)"
+STARTUP_TICKS="$(ticks_of_s "$(key control.fault startup_timeout 2.0)")"
 OVERRUN_LIMIT="$(key control.fault overrun_limit 5)"
-OVERRUN_WINDOW="$(key control.fault overrun_window_ticks 1000)"
-ESTIMATOR_LOST_TICKS="$(key control.estimator max_rejects 50)"
+OVERRUN_WINDOW="$(ticks_of_s "$(key control.fault overrun_window 1.0)")"
+ESTIMATOR_LOST_TICKS="$(ticks_of_s "$(key control.estimator lost_after 0.05)")"
 # The tilt sensor: silent, its attitude is invalid from [sensors.tilt] timeout after
 # its last frame, and holds the boom hold_after later (core defaults where absent).
 TILT_TIMEOUT_S="$(key sensors.tilt timeout 0.05)"
@@ -340,7 +343,7 @@ judge_case() {
 
 # Start-up with no sensors: boomrt-ecu alone; its ControllerStatus (0x18FF0380, mode
 # in the high nibble of byte 1) must go INIT -> FAULT(startup timeout, code 1) after
-# startup_timeout_ticks, never actuating (JointCommands 0x18FF2080.., mode byte).
+# startup_timeout, never actuating (JointCommands 0x18FF2080.., mode byte).
 # Then the plant connects: the FAULT is latched, the boom is never driven.
 startup_case() {
   c=startup-no-sensors
@@ -431,7 +434,7 @@ act_bound="$(awk -v t="$CMD_TIMEOUT_MS" -v r="$rate" -v m="$M" 'BEGIN { printf "
 # Overrun burst: six 40 ms stalls 150 ms apart; the overrun_limit-th ends at
 # 40 + 150 (limit - 1) ms (0.64 s for 5), its overrun is seen on the next tick.
 burst_bound="$(awk -v k="$OVERRUN_LIMIT" -v s="$STATUS_MS" -v m="$M" -v r="$rate" 'BEGIN { printf "%.0f", 40 + 150 * (k - 1) + 2000 / r + s + m }')"
-echo "BOOMRT_HIL fault config: stale_after_ticks + input_max_age_ticks - 1 = $STALE_TICKS, startup_timeout_ticks $STARTUP_TICKS, overrun_limit $OVERRUN_LIMIT in overrun_window_ticks $OVERRUN_WINDOW, estimator max_rejects $ESTIMATOR_LOST_TICKS; $(grep -E '^(law|ct_natural_frequency|kp|kd) = ' /fm/f450_boom.toml | cut -d'#' -f1 | tr '\n' ' ')"
+echo "BOOMRT_HIL fault config [ticks at ${rate} Hz]: stale_after + input_max_age = $STALE_TICKS, startup_timeout $STARTUP_TICKS, overrun_limit $OVERRUN_LIMIT in overrun_window $OVERRUN_WINDOW, estimator lost_after $ESTIMATOR_LOST_TICKS; $(grep -E '^(law|ct_natural_frequency|kp|kd) = ' /fm/f450_boom.toml | cut -d'#' -f1 | tr '\n' ' ')"
 echo "BOOMRT_HIL bounds [ms]: hold $hold_bound, estimator-lost fault $lost_bound, bus-down $bus_bound, actuators $act_bound, overrun burst $burst_bound, tilt silence $tilt_bound (ticks of $(ms_of_ticks 1) ms + ${STATUS_MS} ms status period + ${M} ms margin)"
 
 mkdir -p /tmp/out

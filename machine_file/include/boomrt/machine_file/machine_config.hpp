@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "boomrt/control/reaction_times.hpp"
 #include "boomrt/dynamics/model.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/machine_file/config_error.hpp"
@@ -36,8 +37,6 @@ struct ControlSection {
   // [control.estimator]
   std::array<double, N> estimator_bandwidth = filled<N>(20.0);  // [Hz]
   std::array<double, N> estimator_max_step = filled<N>(0.05);   // largest plausible innovation
-  std::uint32_t estimator_max_rejects = 50;     // rejections in a row -> joint lost
-  std::uint32_t estimator_reacquire_after_missed = 5;  // ticks without a sample -> next one re-seeds
   // [control.reference]; 0 = the joint type's default: 0.5 rad/s, 1 rad/s^2
   // (0.2 m/s, 0.4 m/s^2 prismatic)
   std::array<double, N> qd_max{};
@@ -46,8 +45,9 @@ struct ControlSection {
   double warning_margin = 0.30;
   double limit_margin = 0.10;
   double lookahead = 0.5;
-  // [control.fault], tick counts
-  control::FaultConfig fault{};
+  // [control.fault] and [control.estimator] lost_after / reacquire_after, in seconds:
+  // ticks only once the executive is configured for its period.
+  control::ReactionTimes reaction{};
   // [control.supervision]: a joint off its reference by more than tracking_error_max
   // [rad] or [m] for tracking_time [s], or an effort at its limit for saturation_time
   // [s], holds the boom and latches a FAULT hold_time [s] later. No bound: tracking is

@@ -163,6 +163,11 @@ bool SimRun<N>::prepare(std::string& error) {
     const ecu::ExecutiveConfigError e = ecu_->configure(m_.model, truck_, ec, addressing_, t0_us_);
     if (e != ecu::ExecutiveConfigError::kOk) {
       error = std::string("the ECU refused its configuration: ") + ecu::to_string(e);
+      // The fault times are seconds in the file: name what their ticks at this rate break.
+      if (e == ecu::ExecutiveConfigError::kFault) {
+        error += std::string(": [control.fault] at ") + std::to_string(static_cast<long>(std::lround(1.0 / dt_s_))) +
+                 " Hz: " + control::to_string(control::validate(ec.fault));
+      }
       return false;
     }
   } else {
