@@ -231,6 +231,59 @@ TEST(SimFaults, TheLoopRateChangesNoReactionTime) {
   }
 }
 
+// A scenario's [sensors] reaches the simulated sensors: the summary states them, and
+// the ECU's payload estimate follows what they measure. Without transducer noise an
+// empty platform weighs 0; a bias on the lower boom's effort moves the estimate its
+// way (2 kN m at this pose: about 27 kg).
+std::string sensors_scenario(double payload_kg, double bias_Nm) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "name = \"sensors\"\nduration = 3.0\nstart = [0.0, 0.5, 0.3, 0.0, 0.0]\npayload = %g\n"
+                "[sensors]\neffort_noise = [0.0, 0.0, 0.0, 0.0, 0.0]\neffort_bias = [0.0, %g, 0.0, 0.0, 0.0]\n"
+                "seed = 7\n",
+                payload_kg, bias_Nm);
+  return buf;
+}
+
+TEST(SimScenarioFile, SensorsTableReachesTheSimulatedSensors) {
+  const SimResult empty = sim("--scenario '" + write_temp("sensors0.toml", sensors_scenario(0, 0)) + "' --no-plots");
+  ASSERT_EQ(empty.exit_code, 0) << empty.err;
+  const std::regex bias_re("\"effort_sensors\":\\{\"noise_std\":\\[0,0,0,0,0\\],\"bias\":\\[0,0,0,0,0\\]");
+  EXPECT_TRUE(std::regex_search(empty.summary, bias_re)) << empty.summary;
+  EXPECT_NEAR(json_number(empty.summary, "payload_estimate_kg"), 0.0, 0.5);
+  double estimate[3];
+  const double bias[3] = {-2000, 0, 2000};
+  for (int k = 0; k < 3; ++k) {
+    const SimResult r = sim("--scenario '" + write_temp("sensors_b.toml", sensors_scenario(159, bias[k])) + "' --no-plots");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_number(r.summary, "payload_estimate_valid"), 1) << bias[k];
+    estimate[k] = json_number(r.summary, "payload_estimate_kg");
+  }
+  EXPECT_NEAR(estimate[1], 159.0, 3.0);
+  EXPECT_GT(estimate[2] - estimate[1], 10.0) << "a positive effort bias weighs more";
+  EXPECT_GT(estimate[1] - estimate[0], 10.0) << "a negative effort bias weighs less";
+}
+
+TEST(SimScenarioFile, BadSensorsAreRefusedWithTheKey) {
+  const std::string base = "name = \"s\"\nduration = 1.0\nstart = [0.0, 0.5, 0.3, 0.0, 0.0]\n[sensors]\n";
+  const struct {
+    const char* line;
+    const char* message;
+  } cases[] = {
+      {"effort_noise = [0.0, -1.0, 0.0, 0.0, 0.0]", "sensors.effort_noise[1]: must not be negative"},
+      {"effort_bias = [0.0, 0.0]", "sensors.effort_bias: has 2 entries; the machine has 5 joints"},
+      {"position_latency = 0.5", "sensors.position_latency: must be in [0, 0.064] s"},
+      {"seed = -1", "sensors.seed: must be a non-negative integer"},
+      {"effort_nois = [0.0, 0.0, 0.0, 0.0, 0.0]", "sensors.effort_nois: unknown key"},
+  };
+  for (const auto& c : cases) {
+    const std::string file = write_temp("bad_sensors.toml", base + c.line + "\n");
+    const SimResult r = sim("--scenario '" + file + "' --no-plots");
+    EXPECT_EQ(r.exit_code, 2) << c.line;
+    EXPECT_NE(r.err.find(file + ":5: " + c.message), std::string::npos) << c.line << "\nstderr: " << r.err;
+  }
+}
+
 TEST(SimScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   struct Case {
     const char* text;

@@ -82,6 +82,52 @@ bool joint_vector(TomlReader& r, const toml::table& t, const std::string& path, 
   return true;
 }
 
+// [sensors]: per-joint vectors of non-negative numbers (bias: any finite number),
+// each optional.
+bool read_sensors(TomlReader& r, const toml::table& root, int joints, ScenarioSensors& out) {
+  const toml::node* n = root.get("sensors");
+  if (n == nullptr) return true;
+  const toml::table* t = n->as_table();
+  if (t == nullptr) return r.fail(n, "sensors", "must be a table ([sensors])");
+  if (!r.only_keys(*t, "sensors", {"effort_noise", "effort_bias", "effort_quantum", "position_noise",
+                                   "position_quantum", "position_latency", "seed"})) {
+    return false;
+  }
+  const struct {
+    const char* key;
+    std::optional<std::vector<double>>* field;
+    bool signed_ok;
+  } vectors[] = {{"effort_noise", &out.effort_noise, false},   {"effort_bias", &out.effort_bias, true},
+                 {"effort_quantum", &out.effort_quantum, false}, {"position_noise", &out.position_noise, false},
+                 {"position_quantum", &out.position_quantum, false}};
+  for (const auto& v : vectors) {
+    if (t->get(v.key) == nullptr) continue;
+    std::vector<double> values;
+    if (!joint_vector(r, *t, "sensors", v.key, joints, values)) return false;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!v.signed_ok && values[i] < 0) {
+        return r.fail(&(*t->get(v.key)->as_array())[i], "sensors." + std::string(v.key) + "[" + std::to_string(i) + "]",
+                      "must not be negative");
+      }
+    }
+    *v.field = values;
+  }
+  if (t->get("position_latency") != nullptr) {
+    double latency = 0;
+    if (!number(r, *t, "sensors", "position_latency", true, latency)) return false;
+    if (!(latency >= 0) || latency > 0.064) {
+      return r.fail(t->get("position_latency"), "sensors.position_latency", "must be in [0, 0.064] s");
+    }
+    out.position_latency_s = latency;
+  }
+  if (const toml::node* seed = t->get("seed")) {
+    const auto* v = seed->as_integer();
+    if (v == nullptr || v->get() < 0) return r.fail(seed, "sensors.seed", "must be a non-negative integer");
+    out.seed = static_cast<std::uint64_t>(v->get());
+  }
+  return true;
+}
+
 // [[key]] tables; nullptr when absent or (ok false) not an array of tables.
 const toml::array* table_array(TomlReader& r, const toml::table& t, const char* key, bool& ok) {
   ok = true;
@@ -117,7 +163,7 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
   if (!config::parse_toml_file(path, root, err)) return false;
   TomlReader r(path, err);
   if (!r.only_keys(root, "", {"name", "description", "duration", "controller", "start", "payload", "payload_offset",
-                              "slope_roll", "slope_pitch", "setpoint", "fault"})) {
+                              "slope_roll", "slope_pitch", "setpoint", "fault", "sensors"})) {
     return false;
   }
   const std::size_t slash = path.find_last_of('/');
@@ -163,6 +209,7 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
     const double v = key[6] == 'r' ? out.slope_roll_rad : out.slope_pitch_rad;
     if (std::fabs(v) > 0.25) return r.fail(root.get(key), key, "must be within +-0.25 rad (the small-angle truck)");
   }
+  if (!read_sensors(r, root, joints, out.sensors)) return false;
   bool ok = true;
   if (const toml::array* sps = table_array(r, root, "setpoint", ok)) {
     for (std::size_t k = 0; k < sps->size(); ++k) {

@@ -4,6 +4,7 @@
 // (builtin_scenario) or read from a TOML file (load_scenario_file). Joint vectors
 // hold one entry per joint of the machine the scenario runs on.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,18 @@ struct ScenarioFault {
   double magnitude = 0;     // angle jump [rad or m], counter jump [counts], flood [frames per period]
 };
 
+// The simulated sensors, where a scenario states them ([sensors]); each absent
+// field keeps the simulator's default sensor (docs/sim.md, "Sensors").
+struct ScenarioSensors {
+  std::optional<std::vector<double>> effort_noise;     // 1 sigma per joint [N m or N]
+  std::optional<std::vector<double>> effort_bias;      // per joint [N m or N]
+  std::optional<std::vector<double>> effort_quantum;   // converter step per joint [N m or N]; 0 = none
+  std::optional<std::vector<double>> position_noise;   // 1 sigma per joint [rad or m]
+  std::optional<std::vector<double>> position_quantum; // encoder step per joint [rad or m]; 0 = none
+  std::optional<double> position_latency_s;            // [s] sample delay, whole control periods
+  std::optional<std::uint64_t> seed;                   // the noise sequences (effort: seed, position: seed + 1)
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -41,6 +54,7 @@ struct Scenario {
   double slope_roll_rad = 0;               // the ground's slope (ISO 8855)
   double slope_pitch_rad = 0;
   std::vector<ScenarioFault> faults;
+  ScenarioSensors sensors;
 };
 
 // Names of the built-in scenarios, for --help and error messages.

@@ -90,13 +90,32 @@ bool SimRun<N>::prepare(std::string& error) {
   Vec q0;
   for (int i = 0; i < N; ++i) q0[i] = s_.start_q[static_cast<std::size_t>(i)];
   plant_.reset(q0);
-  if (!sensors_.configure(detail::default_sensors(boom))) {
-    error = "sensor configuration refused";
+  // The simulated sensors: the defaults, with what the scenario's [sensors] states.
+  sim::SensorConfig<N> position = detail::default_sensors(boom);
+  sim::EffortSensorConfig<N> effort = detail::default_effort_sensors<N>(m_.config.control.effort_max);
+  const ScenarioSensors& ss = s_.sensors;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+    if (ss.position_quantum) position.quantum[i] = (*ss.position_quantum)[i];
+    if (ss.position_noise) position.noise_std[i] = (*ss.position_noise)[i];
+    if (ss.effort_noise) effort.noise_std[i] = (*ss.effort_noise)[i];
+    if (ss.effort_bias) effort.bias[i] = (*ss.effort_bias)[i];
+    if (ss.effort_quantum) effort.quantum[i] = (*ss.effort_quantum)[i];
+  }
+  if (ss.seed) {
+    effort.seed = *ss.seed;
+    position.seed = *ss.seed + 1;
+  }
+  if (ss.position_latency_s) position.latency_periods = static_cast<int>(std::llround(*ss.position_latency_s / dt_s_));
+  int joint = -1;
+  const sim::SensorConfigError pe = sim::check_sensor_config(position, joint);
+  if (pe != sim::SensorConfigError::kOk || !sensors_.configure(position)) {
+    error = std::string("scenario sensors: position sensors refused: ") + sim::to_string(pe) +
+            (joint >= 0 ? " (joint " + std::to_string(joint + 1) + ")" : "");
     return false;
   }
   sensors_.reset(q0);
-  if (!effort_sensors_.configure(detail::default_effort_sensors<N>(m_.config.control.effort_max))) {
-    error = "effort sensor configuration refused";
+  if (!effort_sensors_.configure(effort)) {
+    error = "scenario sensors: effort sensors refused";
     return false;
   }
 
@@ -805,6 +824,25 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   } else {
     j.null();
   }
+  const auto per_joint = [&](const char* key, const std::array<double, N>& v) {
+    j.key(key).begin_array();
+    for (const double x : v) j.value(x);
+    j.end_array();
+  };
+  const sim::SensorConfig<N>& psc = sensors_.config();
+  j.key("position_sensors").begin_object();
+  per_joint("quantum", psc.quantum);
+  per_joint("noise_std", psc.noise_std);
+  j.key("latency_s").value(psc.latency_periods * dt_s_);
+  j.end_object();
+  const sim::EffortSensorConfig<N>& esc = effort_sensors_.config();
+  j.key("effort_sensors").begin_object();
+  per_joint("noise_std", esc.noise_std);
+  per_joint("bias", esc.bias);
+  per_joint("quantum", esc.quantum);
+  per_joint("full_scale", esc.full_scale);
+  j.key("seed").value(static_cast<double>(esc.seed));
+  j.end_object();
   const sim::TiltSensorCounters& tsc = tilt_sensor_.counters();
   j.key("tilt_sensor").begin_object();
   j.key("present").value(tilt_setup_.present);
