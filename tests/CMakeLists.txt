@@ -2,7 +2,13 @@
 # a folder is picked up when it exists, so areas grow without editing this file.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# KDL is the independent reference of the dynamics cross-checks: a suite without it
+# would pass without checking the RNE against anything, so its absence fails here.
 find_package(orocos_kdl QUIET)
+if(NOT orocos_kdl_FOUND)
+  message(FATAL_ERROR "orocos_kdl not found: the dynamics cross-check needs it "
+                      "(Debian liborocos-kdl-dev; scripts/install-deps.sh host, or cross for a cross build)")
+endif()
 
 # Support code shared by every test binary: the allocation counter.
 add_library(boomrt_test_support STATIC support/alloc_counter.cpp)

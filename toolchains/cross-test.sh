@@ -25,7 +25,7 @@ for a in arm64 armhf; do
     "${sudo_cmd[@]}" dpkg --add-architecture "$a"
   fi
 done
-scripts/install-deps.sh cross
+scripts/install-deps.sh cross can
 
 start=$(date +%s)
 cmake --preset "$preset" >/dev/null || { echo "stage: cross-$preset FAILED: configure"; exit 1; }

@@ -6,7 +6,7 @@ set -euo pipefail
 : "${BOOMRT_ROOT:=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)}"
 : "${BOOMRT_JOBS:=$(nproc)}"
 cd "$BOOMRT_ROOT"
-scripts/install-deps.sh host
+scripts/install-deps.sh host can
 
 # halt/abort on the first report; leaks count as failures; catch use-after-return.
 export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1"

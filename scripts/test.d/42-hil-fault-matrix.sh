@@ -17,7 +17,7 @@ if [ ! -x "$bin/cli/boomrt" ] || [ ! -x "$bin/platform/boomrt-ecu" ] || [ ! -f "
   for a in arm64 armhf; do
     dpkg --print-foreign-architectures | grep -qx "$a" || "${sudo_cmd[@]}" dpkg --add-architecture "$a"
   done
-  scripts/install-deps.sh cross
+  scripts/install-deps.sh cross can
   cmake --preset aarch64 >/dev/null || { echo "stage: hil-fault-matrix FAILED: configure"; exit 1; }
 fi
 # Up to date with the tree (a no-op after the cross stage).

@@ -18,8 +18,9 @@ boomrt_add_gtest(test_can_ssi2
   SOURCES test_ssi2.cpp)
 
 # Cross-check with a third-party DBC decoder: frames from the C++ encoder decoded by
-# canmatrix (Debian python3-canmatrix, scripts/deps/can.txt). Debian's own python3
-# is used because canmatrix is a Debian package; skipped (77) where it is missing.
+# canmatrix (Debian python3-canmatrix, scripts/deps/can.txt), run by Debian's own
+# python3 because canmatrix is a Debian package. The reference is required: without
+# it configuring fails, and the test fails (never skips) if it disappears later.
 add_executable(can_dump_frames dump_frames.cpp)
 target_link_libraries(can_dump_frames PRIVATE boomrt_dbc_test_support)
 boomrt_strict(can_dump_frames)
@@ -32,8 +33,14 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
 endif()
 find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(BOOMRT_DEBIAN_PYTHON3)
-  set(dump ${CMAKE_CURRENT_BINARY_DIR}/codec_frames.txt)
-  add_test(NAME can_dbc_canmatrix_crosscheck
-    COMMAND sh -c "${run_target}'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")
-  set_tests_properties(can_dbc_canmatrix_crosscheck PROPERTIES LABELS "unit;crosscheck" SKIP_RETURN_CODE 77)
+  execute_process(COMMAND ${BOOMRT_DEBIAN_PYTHON3} -c "import canmatrix.formats" RESULT_VARIABLE canmatrix_missing
+                  OUTPUT_QUIET ERROR_QUIET)
 endif()
+if(NOT BOOMRT_DEBIAN_PYTHON3 OR canmatrix_missing)
+  message(FATAL_ERROR "canmatrix not found for /usr/bin/python3: the DBC cross-check needs it "
+                      "(Debian python3-canmatrix; scripts/install-deps.sh can)")
+endif()
+set(dump ${CMAKE_CURRENT_BINARY_DIR}/codec_frames.txt)
+add_test(NAME can_dbc_canmatrix_crosscheck
+  COMMAND sh -c "${run_target}'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")
+set_tests_properties(can_dbc_canmatrix_crosscheck PROPERTIES LABELS "unit;crosscheck")

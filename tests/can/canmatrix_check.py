@@ -3,7 +3,7 @@
 library, Debian package python3-canmatrix) and checks every signal against the
 value the C++ encoder was given, and the E2E CRC and counter against boomrt's
 variant computed here in Python from the DBC's E2EDataID attribute.
-usage: canmatrix_check.py DBC DUMP     exit 0 ok, 1 mismatch, 77 canmatrix missing
+usage: canmatrix_check.py DBC DUMP     exit 0 ok, 1 mismatch or canmatrix missing
 """
 import sys
 
@@ -25,8 +25,8 @@ def main():
         import canmatrix
         import canmatrix.formats
     except ImportError:
-        print("canmatrix_check: python3-canmatrix not installed, skipping")
-        return 77
+        print("canmatrix_check: FAILED: python3-canmatrix is not installed (the reference is required)")
+        return 1
     assert crc8_sae_j1850(b"123456789") == 0x4B
     db = canmatrix.formats.loadp_flat(sys.argv[1])
     checked = frames = 0

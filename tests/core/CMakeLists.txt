@@ -1,10 +1,8 @@
 # Core boom dynamics: cross-checks, properties, no-allocation and symbol checks.
 set(core_libs boomrt::machine_file)
 
-if(orocos_kdl_FOUND)
-  boomrt_add_gtest(boomrt_kdl_crosscheck_test SOURCES kdl_crosscheck_test.cpp LIBS ${core_libs} ${orocos_kdl_LIBRARIES} LABELS unit crosscheck)
-  target_include_directories(boomrt_kdl_crosscheck_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-endif()
+boomrt_add_gtest(boomrt_kdl_crosscheck_test SOURCES kdl_crosscheck_test.cpp LIBS ${core_libs} ${orocos_kdl_LIBRARIES} LABELS unit crosscheck)
+target_include_directories(boomrt_kdl_crosscheck_test SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 boomrt_add_gtest(boomrt_momentum_test SOURCES momentum_test.cpp LIBS ${core_libs})
 boomrt_add_gtest(boomrt_properties_test SOURCES properties_test.cpp LIBS ${core_libs})
 boomrt_add_gtest(boomrt_no_allocation_test SOURCES no_allocation_test.cpp LIBS ${core_libs})
