@@ -42,6 +42,8 @@ const std::vector<OptionSpec> kOptions = {
     {"integrator", true, "fixed (RK4 substeps, default) | dopri (Dormand-Prince 5(4), rtol 1e-8)"},
     {"payload-estimation", true, "on | off: the ECU estimates the payload, or believes the machine file's\n"
                                  "                             [boom.payload] (default: the file's [control.payload] estimate)"},
+    {"candump", true, "capture the bus in FILE, candump -L log format (every frame both directions;\n"
+                      "                             with --can, what this process sends and receives); one scenario"},
     {"no-plots", false, "skip the PNG plots"},
     {"json", false, "print each run's summary.json to stdout instead of the table"},
     {"help", false, "show this help"},
@@ -51,7 +53,8 @@ void print_help() {
   std::printf(
       "usage: boomrt sim [--scenario NAME[,NAME..]|FILE.toml] [--config FILE] [--out DIR]\n"
       "                  [--duration S] [--controller pd|pd-gravity|computed-torque]\n"
-      "                  [--can IFACE] [--rate HZ] [--integrator fixed|dopri] [--no-plots] [--json]\n"
+      "                  [--can IFACE] [--rate HZ] [--integrator fixed|dopri] [--candump FILE]\n"
+      "                  [--no-plots] [--json]\n"
       "                  [--ecu-phase-us P [--ecu-jitter-us J] [--ecu-skip-rate R] [--seed S]\n"
       "                   [--frame-gap-us G]]\n\n"
       "Runs the boom and truck plant closed loop against the ECU. The plant talks to the\n"
@@ -262,6 +265,18 @@ int cmd_sim(int argc, char** argv) {
   if (args.has("can") && r.base.can_interface.empty()) {
     std::fprintf(stderr, "boomrt sim: --can needs an interface name\n");
     return kUsageExitCode;
+  }
+  if (args.has("candump")) {
+    r.base.candump_path = args.value("candump").value_or("");
+    if (r.base.candump_path.empty()) {
+      std::fprintf(stderr, "boomrt sim: --candump needs a file name\n");
+      return kUsageExitCode;
+    }
+    if (r.scenarios.size() != 1) {
+      std::fprintf(stderr, "boomrt sim: --candump captures one scenario's bus (got %zu scenarios)\n",
+                   r.scenarios.size());
+      return kUsageExitCode;
+    }
   }
   r.base.plots = !args.has("no-plots");
   if (const auto p = args.value("payload-estimation")) {

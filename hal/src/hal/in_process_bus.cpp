@@ -24,6 +24,7 @@ void InProcessBus::deliver(const can::Frame& frame, const InProcessNode* sender)
   ++frames_on_wire_;
   can::Frame stamped = frame;
   stamped.timestamp_us = clock_.now_us();
+  if (monitor_ != nullptr) monitor_->on_wire(stamped);
   for (std::size_t i = 0; i < node_count_; ++i) {
     // Like CAN_RAW's default: a node does not receive its own frames.
     if (nodes_[i] != sender) nodes_[i]->accept_from_wire(stamped);

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "boomrt/can/frame.hpp"
+#include "boomrt/hal/bus_monitor.hpp"
 #include "boomrt/hal/can_bus.hpp"
 #include "boomrt/hal/can_filter.hpp"
 #include "boomrt/hal/clock.hpp"
@@ -35,6 +36,10 @@ class InProcessBus {
   // controller): offered to every node's filter.
   void inject(const can::Frame& frame) noexcept { deliver(frame, nullptr); }
 
+  // Every frame on the wire (not those a down link refuses) also goes to `monitor`
+  // (nullptr: none); the monitor outlives the bus or is removed first.
+  void set_monitor(BusMonitor* monitor) noexcept { monitor_ = monitor; }
+
   std::size_t node_count() const noexcept { return node_count_; }
   std::uint64_t frames_on_wire() const noexcept { return frames_on_wire_; }
 
@@ -49,6 +54,7 @@ class InProcessBus {
   std::size_t node_count_ = 0;
   std::uint64_t frames_on_wire_ = 0;
   bool link_up_ = true;
+  BusMonitor* monitor_ = nullptr;
 };
 
 class InProcessNode final : public CanBus {

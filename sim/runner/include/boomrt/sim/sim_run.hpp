@@ -35,6 +35,7 @@
 #include "boomrt/hal/simulated_clock.hpp"
 #include "boomrt/hal/socketcan_bus.hpp"
 #include "boomrt/machine_file/executive_config.hpp"
+#include "boomrt/sim/candump_log.hpp"
 #include "boomrt/sim/boom_can_node.hpp"
 #include "boomrt/sim/boom_truck_plant.hpp"
 #include "boomrt/sim/joint_sensors.hpp"
@@ -70,6 +71,7 @@ struct SimOptions {
   bool dormand_prince = false;     // the adaptive accuracy integrator instead of fixed steps
   bool progress = true;
   std::optional<EcuTiming> ecu_timing;  // empty: the ECU ticks with the plant's period
+  std::string candump_path;        // non-empty: capture the bus there (candump -L format)
 };
 
 // How the ECU reacted to one injected fault, as the plant side saw it on the bus.
@@ -148,6 +150,8 @@ class SimRun {
   hal::SimulatedClock sim_clock_{0};
   hal::MonotonicClock mono_clock_{};
   std::unique_ptr<hal::InProcessBus> bus_;
+  CandumpLog candump_;
+  bool capturing_ = false;
   std::unique_ptr<hal::InProcessNode> boom_port_, operator_port_, ecu_port_;
   std::unique_ptr<hal::SocketCanBus> socket_;
   hal::CanBus* boom_bus_ = nullptr;

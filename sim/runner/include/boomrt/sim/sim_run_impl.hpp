@@ -201,6 +201,16 @@ bool SimRun<N>::prepare(std::string& error) {
     boom_bus_ = socket_.get();
     operator_bus_ = socket_.get();
   }
+  // The bus capture: in lockstep the bus shows it every frame on the wire; over
+  // SocketCAN send_all and drain_boom record what this process sends and receives.
+  if (!o_.candump_path.empty()) {
+    if (!candump_.open(o_.candump_path, lockstep ? "can0" : o_.can_interface)) {
+      error = "cannot write " + o_.candump_path + ".tmp (--candump)";
+      return false;
+    }
+    capturing_ = true;
+    if (bus_) bus_->set_monitor(&candump_);
+  }
   setup_log();
   if (!log_.open(o_.out_dir + "/run.csv")) {
     error = "cannot write " + o_.out_dir + "/run.csv";
@@ -277,7 +287,15 @@ void SimRun<N>::setup_log() {
 
 template <int N>
 void SimRun<N>::send_all(hal::CanBus& bus, const can::Frame* frames, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) bus.send(frames[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const hal::CanStatus st = bus.send(frames[i]);
+    // Over SocketCAN the capture records what left this process, at the send time.
+    if (capturing_ && !bus_ && st == hal::CanStatus::kOk) {
+      can::Frame sent = frames[i];
+      sent.timestamp_us = mono_clock_.now_us();
+      candump_.on_wire(sent);
+    }
+  }
 }
 
 template <int N>
@@ -438,7 +456,10 @@ void SimRun<N>::drain_boom(std::uint64_t now_us) {
   for (;;) {
     std::size_t n = 0;
     boom_bus_->receive(frames, n);
-    for (std::size_t i = 0; i < n; ++i) boom_.receive(frames[i], now_us);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (capturing_ && !bus_) candump_.on_wire(frames[i]);  // stamped on receipt by the socket
+      boom_.receive(frames[i], now_us);
+    }
     if (n < frames.size()) break;
   }
 }
@@ -599,6 +620,14 @@ int SimRun<N>::run(const volatile bool* stop) {
   if (!log_.finish()) {
     std::fprintf(stderr, "boomrt sim: cannot write %s\n", log_.path().c_str());
     return 1;
+  }
+  if (capturing_) {
+    if (bus_) bus_->set_monitor(nullptr);
+    capturing_ = false;
+    if (!candump_.finish()) {
+      std::fprintf(stderr, "boomrt sim: cannot write %s (--candump)\n", candump_.path().c_str());
+      return 1;
+    }
   }
   std::string plot_error;
   if (o_.plots) {
@@ -937,6 +966,14 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   j.end_array();
   j.key("csv").value("run.csv");
   j.key("csv_rows").value(static_cast<double>(log_.rows()));
+  if (!o_.candump_path.empty()) {
+    j.key("candump").begin_object();
+    j.key("file").value(o_.candump_path);
+    j.key("frames").value(static_cast<double>(candump_.frames()));
+    j.end_object();
+  } else {
+    j.key("candump").null();
+  }
   j.key("plots_error").value(plot_error);
   j.end_object();
   summary_json_ = j.str() + "\n";
