@@ -9,9 +9,16 @@ target_include_directories(boomrt_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(boomrt_platform PUBLIC boomrt::hal Threads::Threads)
 boomrt_strict(boomrt_platform)
 
+# The process's allocation counter (replaces operator new and malloc): linked by the
+# executables and tests that measure allocations, never by a library.
+add_library(boomrt_allocation_counter STATIC allocation_counter/allocation_counter.cpp)
+add_library(boomrt::allocation_counter ALIAS boomrt_allocation_counter)
+target_include_directories(boomrt_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+boomrt_strict(boomrt_allocation_counter)
+
 # boomrt-loopbench: the loop's timing beside cyclictest. Its pieces (options,
 # cyclictest runner, synthetic tick) are a library so that tests reach them; the
-# allocation hook goes only into the executable.
+# allocation counter goes only into the executable.
 add_library(boomrt_loopbench_support STATIC
   loopbench/loopbench_options.cpp
   loopbench/cyclictest_runner.cpp
@@ -22,8 +29,8 @@ target_compile_definitions(boomrt_loopbench_support PRIVATE
   BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
 boomrt_strict(boomrt_loopbench_support)
 
-add_executable(boomrt-loopbench loopbench/loopbench_main.cpp loopbench/allocation_hook.cpp)
-target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
+add_executable(boomrt-loopbench loopbench/loopbench_main.cpp)
+target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support boomrt::allocation_counter)
 boomrt_strict(boomrt-loopbench)
 
 # boomrt-cpu-gaps: how often a SCHED_FIFO thread loses its CPU (interrupts, the

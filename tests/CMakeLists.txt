@@ -10,10 +10,11 @@ if(NOT orocos_kdl_FOUND)
                       "(Debian liborocos-kdl-dev; scripts/install-deps.sh host, or cross for a cross build)")
 endif()
 
-# Support code shared by every test binary: the allocation counter.
+# Support code shared by every test binary: the allocation counter (the platform's,
+# which boomrt-loopbench links too) and its Eigen-aware scope.
 add_library(boomrt_test_support STATIC support/alloc_counter.cpp)
 target_include_directories(boomrt_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(boomrt_test_support PUBLIC Eigen3::Eigen)
+target_link_libraries(boomrt_test_support PUBLIC Eigen3::Eigen boomrt::allocation_counter)
 # Eigen checks at run time that nothing allocates while a scope forbids it.
 target_compile_definitions(boomrt_test_support PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 boomrt_strict(boomrt_test_support)

@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
-#include "allocation_hook.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
+#include "boomrt/platform/allocation_counter.hpp"
 #include "boomrt/platform/monotonic_time_source.hpp"
 #include "boomrt/platform/periodic_loop.hpp"
 #include "boomrt/platform/realtime_setup.hpp"
@@ -227,9 +227,9 @@ int main(int argc, char** argv) {
   lc.prepare_lead_ns = static_cast<std::uint64_t>(std::llround(opt.prepare_lead_us * 1e3));
   platform::PeriodicLoop loop(time, lc);
 
-  const std::size_t allocations_before = loopbench::allocation_count();
+  const std::size_t allocations_before = platform::allocation_count();
   const platform::LoopExit exit = loop.run(*tick, platform::shutdown_flag());
-  const std::size_t allocations = loopbench::allocation_count() - allocations_before;
+  const std::size_t allocations = platform::allocation_count() - allocations_before;
   platform::release_cpu_dma_latency();
 
   const platform::LoopStatsSnapshot stats = loop.statistics().snapshot();

@@ -1,8 +1,8 @@
 #pragma once
-// Counts every heap allocation the process makes, so tests and benchmarks can
-// assert that a real-time path allocates nothing. Linking boomrt_test_support
-// replaces the global operator new/delete (and, outside sanitizer builds,
-// malloc/calloc/realloc) with counting versions.
+// The tests' view of the process's allocation counter (boomrt::allocation_counter,
+// which boomrt_test_support links: it replaces operator new/delete and, outside
+// sanitizer builds, malloc/calloc/realloc with counting versions), and a scope that
+// also forbids Eigen's own allocations while it lives.
 #include <cstddef>
 
 namespace boomrt::test {

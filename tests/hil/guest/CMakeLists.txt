@@ -42,8 +42,9 @@ if(GTest_FOUND)
   # carry: the host runs them.
   file(GLOB BOOMRT_HAL_TEST_SOURCES ${BOOMRT_ROOT}/tests/hal/test_*.cpp)
   add_executable(boomrt-hal-unit ${BOOMRT_HAL_TEST_SOURCES} ${BOOMRT_ROOT}/tests/support/alloc_counter.cpp
+                 ${BOOMRT_ROOT}/platform/allocation_counter/allocation_counter.cpp
                  ${BOOMRT_HAL_SOURCES} ${BOOMRT_CAN_SOURCES})
-  target_include_directories(boomrt-hal-unit PRIVATE ${BOOMRT_ROOT}/tests/support
+  target_include_directories(boomrt-hal-unit PRIVATE ${BOOMRT_ROOT}/tests/support ${BOOMRT_ROOT}/platform/include
                              ${BOOMRT_ROOT}/hal/include ${BOOMRT_ROOT}/core/include)
   if(BOOMRT_EIGEN_DIR)
     target_include_directories(boomrt-hal-unit SYSTEM PRIVATE ${BOOMRT_EIGEN_DIR})
