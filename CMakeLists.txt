@@ -19,6 +19,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BoomrtWarnings)
+include(BoomrtVersion)
+include(BoomrtTool)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

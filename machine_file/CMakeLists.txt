@@ -6,6 +6,10 @@
 file(GLOB_RECURSE BOOMRT_MACHINE_FILE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(boomrt_machine_file STATIC ${BOOMRT_MACHINE_FILE_SOURCES})
 add_library(boomrt::machine_file ALIAS boomrt_machine_file)
-target_include_directories(boomrt_machine_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(boomrt_machine_file PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(boomrt_machine_file PUBLIC boomrt::core PRIVATE PkgConfig::TOMLPP)
+# Where default_machine_file.cpp looks for the default machine file, from a tool's
+# directory (cmake/BoomrtTool.cmake).
+target_compile_definitions(boomrt_machine_file PRIVATE
+  BOOMRT_CONFIG_DIR_FROM_BINDIR="${BOOMRT_CONFIG_DIR_FROM_BINDIR}")
 boomrt_strict(boomrt_machine_file)

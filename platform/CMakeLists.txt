@@ -4,7 +4,7 @@
 file(GLOB_RECURSE BOOMRT_PLATFORM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(boomrt_platform STATIC ${BOOMRT_PLATFORM_SOURCES})
 add_library(boomrt::platform ALIAS boomrt_platform)
-target_include_directories(boomrt_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(boomrt_platform PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # The runtime reads no machine file: the executables that do link the loader.
 target_link_libraries(boomrt_platform PUBLIC boomrt::hal Threads::Threads)
 boomrt_strict(boomrt_platform)
@@ -18,18 +18,18 @@ add_library(boomrt_loopbench_support STATIC
   loopbench/synthetic_tick.cpp)
 target_include_directories(boomrt_loopbench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loopbench)
 target_link_libraries(boomrt_loopbench_support PUBLIC boomrt_platform boomrt::machine_file)
-target_compile_definitions(boomrt_loopbench_support PRIVATE
-  BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
 boomrt_strict(boomrt_loopbench_support)
 
 add_executable(boomrt-loopbench loopbench/loopbench_main.cpp loopbench/allocation_hook.cpp)
 target_link_libraries(boomrt-loopbench PRIVATE boomrt_loopbench_support)
+boomrt_tool(boomrt-loopbench)
 boomrt_strict(boomrt-loopbench)
 
 # boomrt-cpu-gaps: how often a SCHED_FIFO thread loses its CPU (interrupts, the
 # hypervisor): the floor under the loop's compute-time tail.
 add_executable(boomrt-cpu-gaps loopbench/cpu_gaps_main.cpp)
 target_link_libraries(boomrt-cpu-gaps PRIVATE boomrt_platform)
+boomrt_tool(boomrt-cpu-gaps)
 boomrt_strict(boomrt-cpu-gaps)
 
 # boomrt-ecu: the ECU executable (platform + hal + machine_file + core; no simulation code).
@@ -41,5 +41,5 @@ target_link_libraries(boomrt_ecu_tick PUBLIC boomrt_platform)
 boomrt_strict(boomrt_ecu_tick)
 add_executable(boomrt-ecu ecu/ecu_main.cpp)
 target_link_libraries(boomrt-ecu PRIVATE boomrt_ecu_tick boomrt::machine_file)
-target_compile_definitions(boomrt-ecu PRIVATE BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
+boomrt_tool(boomrt-ecu)
 boomrt_strict(boomrt-ecu)

@@ -9,12 +9,13 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "joint_args.hpp"
+#include "machine_file_arg.hpp"
 
 namespace boomrt::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"config", true, "machine file (TOML; default: the repository's config/f450_boom.toml)"},
+    {"config", true, kConfigOptionHelp},
     {"q", true, "joint positions v1,...,vN [rad, m for prismatic joints] (required)"},
     {"qd", true, "joint velocities v1,...,vN (default: all zero)"},
     {"qdd", true, "joint accelerations v1,...,vN (default: all zero)"},
@@ -116,7 +117,8 @@ int cmd_dynamics(int argc, char** argv) {
     std::fprintf(stderr, "boomrt dynamics: --q is required (see --help)\n");
     return kUsageExitCode;
   }
-  const std::string path = args.value("config").value_or(default_config_path());
+  std::string path;
+  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
   return with_joint_count(path, RunDynamics{args, path});
 }
 

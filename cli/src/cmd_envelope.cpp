@@ -15,12 +15,13 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "joint_args.hpp"
+#include "machine_file_arg.hpp"
 
 namespace boomrt::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"config", true, "machine file (TOML; default: the repository's config/f450_boom.toml)"},
+    {"config", true, kConfigOptionHelp},
     {"q", true, "boom pose v1,...,vN; the turntable entry is swept (default: every joint at its\n"
                 "                             lower limit except the prismatic ones at their upper limit: full reach)"},
     {"payload", true, "platform payload [kg] instead of the file's [boom.payload] mass"},
@@ -207,7 +208,8 @@ int cmd_envelope(int argc, char** argv) {
     print_help();
     return 0;
   }
-  const std::string path = args.value("config").value_or(default_config_path());
+  std::string path;
+  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
   return with_joint_count(path, RunEnvelope{args, path});
 }
 

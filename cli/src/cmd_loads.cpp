@@ -9,12 +9,13 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "joint_args.hpp"
+#include "machine_file_arg.hpp"
 
 namespace boomrt::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"config", true, "machine file (TOML; default: the repository's config/f450_boom.toml)"},
+    {"config", true, kConfigOptionHelp},
     {"q", true, "joint positions v1,...,vN [rad, m] (required)"},
     {"qd", true, "joint velocities (default: all zero)"},
     {"qdd", true, "joint accelerations (default: all zero)"},
@@ -110,7 +111,8 @@ int cmd_loads(int argc, char** argv) {
     print_help();
     return 0;
   }
-  const std::string path = args.value("config").value_or(default_config_path());
+  std::string path;
+  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
   return with_joint_count(path, RunLoads{args, path});
 }
 

@@ -13,6 +13,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "joint_args.hpp"
+#include "machine_file_arg.hpp"
 
 namespace boomrt::cli {
 namespace {
@@ -25,7 +26,7 @@ const char* kDefaultScenarios = "paper-sim1,paper-sim2";
 const std::vector<OptionSpec> kOptions = {
     {"scenario", true, "built-in scenario name(s), comma-separated, or a scenario .toml file\n"
                        "                             (default paper-sim1,paper-sim2)"},
-    {"config", true, "machine file (TOML; default: the repository's config/f450_boom.toml)"},
+    {"config", true, kConfigOptionHelp},
     {"out", true, "output folder (default sim-out); with several scenarios, one sub-folder each"},
     {"duration", true, "simulated time [s] instead of the scenario's"},
     {"controller", true, "pd | pd-gravity | computed-torque (default: the scenario's, else the machine file's)"},
@@ -180,7 +181,9 @@ int cmd_sim(int argc, char** argv) {
     print_help();
     return 0;
   }
-  RunSim r{args, args.value("config").value_or(default_config_path()), {}, {}, false, {}};
+  std::string path;
+  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
+  RunSim r{args, path, {}, {}, false, {}};
   r.scenarios = split(args.value("scenario").value_or(kDefaultScenarios));
   if (r.scenarios.empty()) {
     std::fprintf(stderr, "boomrt sim: --scenario needs a name or a file\n");

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "boomrt/version.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 
@@ -24,7 +25,8 @@ const Command kCommands[] = {
 };
 
 void print_help() {
-  std::printf("usage: boomrt COMMAND [options]   (boomrt COMMAND --help for its options)\n\n"
+  std::printf("usage: boomrt COMMAND [options]   (boomrt COMMAND --help for its options)\n"
+              "       boomrt --version\n\n"
               "commands:\n");
   for (const Command& c : kCommands) std::printf("  %-10s %s\n", c.name, c.summary);
 }
@@ -36,6 +38,10 @@ int main(int argc, char** argv) {
       std::strcmp(argv[1], "help") == 0) {
     print_help();
     return argc < 2 ? boomrt::cli::kUsageExitCode : 0;
+  }
+  if (std::strcmp(argv[1], "--version") == 0) {
+    std::printf("boomrt %s\n", BOOMRT_VERSION_STRING);
+    return 0;
   }
   for (const Command& c : kCommands) {
     if (std::strcmp(argv[1], c.name) == 0) return c.run(argc, argv);

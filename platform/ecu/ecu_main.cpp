@@ -10,6 +10,7 @@
 #include "boomrt/hal/message_filters.hpp"
 #include "boomrt/hal/monotonic_clock.hpp"
 #include "boomrt/hal/socketcan_bus.hpp"
+#include "boomrt/machine_file/default_machine_file.hpp"
 #include "boomrt/machine_file/executive_config.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
@@ -20,11 +21,8 @@
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/platform/stats_report.hpp"
 #include "boomrt/truck/build_truck.hpp"
+#include "boomrt/version.hpp"
 #include "ecu_tick.hpp"
-
-#ifndef BOOMRT_DEFAULT_CONFIG
-#define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
-#endif
 
 namespace {
 
@@ -36,8 +34,10 @@ constexpr int kExitCan = 3;
 const char* usage() {
   return "usage: boomrt-ecu --can IFNAME [--config FILE] [--controller LAW] [--rate HZ] [--priority P]\n"
          "                  [--cpu N] [--no-rt] [--seconds S]\n"
+         "       boomrt-ecu --version | --help\n"
          "  --can IFNAME   SocketCAN interface (e.g. can0, vcan0)\n"
-         "  --config FILE  machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
+         "  --config FILE  machine file (default: share/boomrt/config/f450_boom.toml of the\n"
+         "                 install or build tree, beside this executable)\n"
          "  --controller LAW  pd | pd-gravity | computed-torque (default: the file's [control] law)\n"
          "  --rate HZ      control rate, 1..10000 (default 1000)\n"
          "  --priority P   SCHED_FIFO priority 1..99 (default 80)\n"
@@ -49,7 +49,7 @@ const char* usage() {
 
 struct EcuOptions {
   std::string can_interface;
-  std::string config_path = BOOMRT_DEFAULT_CONFIG;
+  std::string config_path;  // empty: the default machine file
   bool controller_given = false;
   ecu::ControllerKind controller = ecu::ControllerKind::kPdGravity;
   double rate_hz = 1000;
@@ -71,6 +71,9 @@ int parse(int argc, char** argv, EcuOptions& o) {
     auto need = [&]() { return v != nullptr; };
     if (a == "--help" || a == "-h") {
       std::fputs(usage(), stdout);
+      return 0;
+    } else if (a == "--version") {
+      std::printf("boomrt-ecu %s\n", BOOMRT_VERSION_STRING);
       return 0;
     } else if (a == "--no-rt") {
       o.rt = false;
@@ -138,6 +141,10 @@ int main(int argc, char** argv) {
   // Configuration: a 5-joint boom (the compiled joint count).
   int joints = 0;
   config::ConfigError err;
+  if (opt.config_path.empty() && !config::find_default_machine_file(opt.config_path, err)) {
+    std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
+    return config::kConfigExitCode;
+  }
   if (!config::read_joint_count(opt.config_path, joints, err)) {
     std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
     return config::kConfigExitCode;

@@ -6,7 +6,7 @@
 // time, it tells guest interrupts from time the host takes, which no code of the
 // loop can win back. The loop's compute-time tail follows the gaps: a tick of W us
 // is hit with probability ~ rate x W.
-//   usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P]
+//   usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P] | --version
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -14,11 +14,13 @@
 
 #include "boomrt/platform/parse_number.hpp"
 #include "boomrt/platform/realtime_setup.hpp"
+#include "boomrt/version.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P]\n"
+    "       boomrt-cpu-gaps --version\n"
     "  Spins a SCHED_FIFO thread on CPU N (default 0) at priority P (default 80) for S\n"
     "  seconds (0 < S <= 600) and prints how many gaps of 1 us or more it saw per second,\n"
     "  by length, and the share of the time they took.\n";
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
   int cpu = 0;
   int priority = 80;
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--version") == 0) {
+      std::printf("boomrt-cpu-gaps %s\n", BOOMRT_VERSION_STRING);
+      return 0;
+    }
     const bool has_value = i + 1 < argc;
     const char* v = has_value ? argv[i + 1] : "";
     bool ok = has_value;

@@ -12,12 +12,14 @@
 #include <string>
 
 #include "allocation_hook.hpp"
+#include "boomrt/machine_file/default_machine_file.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/platform/monotonic_time_source.hpp"
 #include "boomrt/platform/periodic_loop.hpp"
 #include "boomrt/platform/realtime_setup.hpp"
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/platform/stats_report.hpp"
+#include "boomrt/version.hpp"
 #include "cyclictest_runner.hpp"
 #include "loopbench_options.hpp"
 #include "synthetic_tick.hpp"
@@ -153,6 +155,7 @@ int main(int argc, char** argv) {
   std::string error;
   switch (loopbench::parse_loopbench_args(argc, argv, opt, error)) {
     case loopbench::ParseOutcome::kHelp: std::fputs(loopbench::loopbench_usage(), stdout); return 0;
+    case loopbench::ParseOutcome::kVersion: std::printf("boomrt-loopbench %s\n", BOOMRT_VERSION_STRING); return 0;
     case loopbench::ParseOutcome::kError:
       std::fprintf(stderr, "boomrt-loopbench: %s\n%s", error.c_str(), loopbench::loopbench_usage());
       return kExitUsage;
@@ -169,6 +172,10 @@ int main(int argc, char** argv) {
 
   int joints = 0;
   config::ConfigError cerr;
+  if (opt.config_path.empty() && !config::find_default_machine_file(opt.config_path, cerr)) {
+    std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
+    return config::kConfigExitCode;
+  }
   if (!config::read_joint_count(opt.config_path, joints, cerr)) {
     std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
     return config::kConfigExitCode;

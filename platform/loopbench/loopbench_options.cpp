@@ -4,10 +4,6 @@
 
 #include "boomrt/platform/parse_number.hpp"
 
-#ifndef BOOMRT_DEFAULT_CONFIG
-#define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
-#endif
-
 namespace boomrt::loopbench {
 
 using platform::parse_double;
@@ -16,6 +12,7 @@ using platform::parse_int;
 const char* loopbench_usage() {
   return "usage: boomrt-loopbench --seconds S [--rate HZ] [--rt] [--priority P] [--cpu N]\n"
          "                        [--prepare-lead-us US] [--config FILE] [--no-cyclictest] [--json]\n"
+         "       boomrt-loopbench --version | --help\n"
          "  Runs the 1 kHz loop with the synthetic tick (RNE, wrenches, mass matrix, CAN\n"
          "  round trip over the in-process bus) for S seconds, right after cyclictest with\n"
          "  the same period and duration, and prints both side by side.\n"
@@ -26,14 +23,14 @@ const char* loopbench_usage() {
          "                   this process may use, where cyclictest puts its thread)\n"
          "  --prepare-lead-us US  wake US before each release, warm the tick up on a copy\n"
          "                   of its state, spin to the release (default 0: off)\n"
-         "  --config FILE    machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
+         "  --config FILE    machine file (default: share/boomrt/config/f450_boom.toml of the\n"
+         "                   install or build tree, beside this executable)\n"
          "  --no-cyclictest  skip the cyclictest run (\"cyclictest\": null)\n"
          "  --json           one JSON object on stdout instead of the table\n";
 }
 
 ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error) {
   out = LoopbenchOptions{};
-  out.config_path = BOOMRT_DEFAULT_CONFIG;
   bool have_seconds = false;
   for (int i = 1; i < argc; ++i) {
     const char* arg = argv[i];
@@ -46,6 +43,7 @@ ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOp
       return argv[++i];
     };
     if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) return ParseOutcome::kHelp;
+    if (std::strcmp(arg, "--version") == 0) return ParseOutcome::kVersion;
     if (std::strcmp(arg, "--rt") == 0) {
       out.rt = true;
     } else if (std::strcmp(arg, "--json") == 0) {

@@ -14,10 +14,10 @@ struct LoopbenchOptions {
   int cpu = -1;              // pin the loop and cyclictest to this CPU (-1: the first CPU allowed)
   double prepare_lead_us = 0;  // LoopConfig::prepare_lead_ns in us; 0: off, < the period
   bool run_cyclictest = true;
-  std::string config_path;   // the machine file (default: the source tree's config/f450_boom.toml)
+  std::string config_path;   // the machine file; empty: the default one beside the executable
 };
 
-enum class ParseOutcome { kRun, kHelp, kError };
+enum class ParseOutcome { kRun, kHelp, kVersion, kError };
 
 ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error);
 const char* loopbench_usage();

@@ -9,6 +9,4 @@ target_include_directories(boomrt_sim_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(boomrt_sim_runner
   PUBLIC boomrt::core boomrt::hal boomrt::machine_file boomrt::plant boomrt::plant_io
   PRIVATE PkgConfig::TOMLPP)
-# machine_loader.hpp's default machine file: the same in every file that includes it.
-target_compile_definitions(boomrt_sim_runner PUBLIC BOOMRT_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/f450_boom.toml")
 boomrt_strict(boomrt_sim_runner)

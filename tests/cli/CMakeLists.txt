@@ -1,7 +1,8 @@
-# The boomrt tool run as a user runs it: argument handling, JSON output, config errors.
+# The boomrt tool run as a user runs it: argument handling, JSON output, config errors,
+# the default machine file beside the executable, --version.
 if(TARGET boomrt)
-  foreach(t cli config_errors truck_cli)
-    boomrt_add_gtest(boomrt_${t}_test SOURCES ${t}_test.cpp LIBS boomrt::machine_file LABELS unit cli)
+  foreach(t cli config_errors truck_cli default_machine_file)
+    boomrt_add_gtest(boomrt_${t}_test SOURCES ${t}_test.cpp LIBS boomrt::machine_file boomrt::version LABELS unit cli)
     target_compile_definitions(boomrt_${t}_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>")
     add_dependencies(boomrt_${t}_test boomrt)
     set(launcher "")

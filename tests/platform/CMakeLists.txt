@@ -17,7 +17,7 @@ if(CMAKE_CROSSCOMPILING_EMULATOR)
 else()
   set(boomrt_platform_launcher "")
 endif()
-boomrt_add_gtest(boomrt_platform_tools_test SOURCES test_platform_tools.cpp LABELS unit)
+boomrt_add_gtest(boomrt_platform_tools_test SOURCES test_platform_tools.cpp LIBS boomrt::version LABELS unit)
 target_compile_definitions(boomrt_platform_tools_test PRIVATE
   BOOMRT_LOOPBENCH_EXE="$<TARGET_FILE:boomrt-loopbench>"
   BOOMRT_ECU_EXE="$<TARGET_FILE:boomrt-ecu>"

@@ -1,10 +1,12 @@
 // boomrt-loopbench, boomrt-ecu and boomrt-cpu-gaps run as a user runs them: argument errors exit 2
 // with a message; a short real loopbench run prints JSON with every key (its
-// timing values are not asserted: the machines are noisy VMs).
+// timing values are not asserted: the machines are noisy VMs); --version names each tool.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
+#include "boomrt/version.hpp"
 #include "mini_json.hpp"
 #include "run_tool.hpp"
 
@@ -137,6 +139,16 @@ TEST(EcuTool, BadConfigExitsTwo) {
   const ToolResult r = run_tool(BOOMRT_ECU_EXE, "--can vcan0 --config /nonexistent.toml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent.toml"), std::string::npos) << r.err;
+}
+
+TEST(PlatformTools, VersionPrintsTheToolNameAndTheProjectVersion) {
+  const std::pair<const char*, const char*> tools[] = {
+      {BOOMRT_ECU_EXE, "boomrt-ecu"}, {BOOMRT_LOOPBENCH_EXE, "boomrt-loopbench"}, {BOOMRT_CPU_GAPS_EXE, "boomrt-cpu-gaps"}};
+  for (const auto& [exe, name] : tools) {
+    const ToolResult r = run_tool(exe, "--version");
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.out, std::string(name) + " " + BOOMRT_VERSION_STRING + "\n");
+  }
 }
 
 }  // namespace

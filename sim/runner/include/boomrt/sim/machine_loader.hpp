@@ -7,13 +7,7 @@
 #include "boomrt/dynamics/model.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 
-#ifndef BOOMRT_DEFAULT_CONFIG
-#define BOOMRT_DEFAULT_CONFIG "config/f450_boom.toml"
-#endif
-
 namespace boomrt::cli {
-
-inline const char* default_config_path() { return BOOMRT_DEFAULT_CONFIG; }
 
 template <int N>
 struct LoadedMachine {
