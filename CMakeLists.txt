@@ -40,3 +40,5 @@ if(NOT BOOMRT_CORE_ONLY)
     add_subdirectory(tests)
   endif()
 endif()
+
+include(BoomrtInstall)

@@ -4,6 +4,6 @@
 file(GLOB BOOMRT_PLANT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(boomrt_plant STATIC ${BOOMRT_PLANT_SOURCES})
 add_library(boomrt::plant ALIAS boomrt_plant)
-target_include_directories(boomrt_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(boomrt_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(boomrt_plant PUBLIC boomrt::core)
 boomrt_strict(boomrt_plant)
