@@ -7,6 +7,10 @@
 set -euo pipefail
 cd "$BOOMRT_ROOT"
 build=build/release
+if [ ! -f "$build/cmake_install.cmake" ] || [ ! -x "$build/cli/boomrt" ]; then
+  echo "stage: install-example FAILED: no release build in $build (stage 10-host-build makes it)"
+  exit 1
+fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 prefix="$work/prefix"
