@@ -81,7 +81,7 @@ int parse(int argc, char** argv, EcuOptions& o) {
       if (!need()) return fail("--can needs an interface name");
       o.can_interface = argv[++i];
     } else if (a == "--config") {
-      if (!need()) return fail("--config needs a file");
+      if (!need() || *v == '\0') return fail("--config needs a file");
       o.config_path = argv[++i];
     } else if (a == "--controller") {
       if (!need() || !ecu::controller_kind_from(v, o.controller)) {

@@ -89,6 +89,10 @@ ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOp
     } else if (std::strcmp(arg, "--config") == 0) {
       const char* v = value_of("--config");
       if (v == nullptr) return ParseOutcome::kError;
+      if (*v == '\0') {
+        error = "--config needs a file";  // an empty path would mean the default file
+        return ParseOutcome::kError;
+      }
       out.config_path = v;
     } else {
       error = std::string("unknown argument '") + arg + "'";

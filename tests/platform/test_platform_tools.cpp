@@ -15,7 +15,7 @@ namespace {
 
 TEST(LoopbenchTool, BadArgumentsExitTwoWithAMessage) {
   for (const char* args : {"", "--seconds", "--seconds abc", "--seconds 0", "--seconds 1 --rate -5",
-                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000",
+                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000", "--seconds 1 --config ''",
                            "--seconds 1 --cpu 1023"}) {
     const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
@@ -112,7 +112,7 @@ TEST(CpuGapsTool, BadArgumentsExitTwoAndARunReportsGaps) {
 
 TEST(EcuTool, BadArgumentsExitTwo) {
   for (const char* args : {"", "--can", "--can vcan0 --rate 0", "--can vcan0 --rate x", "--can vcan0 --what",
-                           "--can vcan0 --controller", "--can vcan0 --controller pid"}) {
+                           "--can vcan0 --controller", "--can vcan0 --controller pid", "--can vcan0 --config ''"}) {
     const ToolResult r = run_tool(BOOMRT_ECU_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
     EXPECT_NE(r.err.find("boomrt-ecu: "), std::string::npos) << r.err;
