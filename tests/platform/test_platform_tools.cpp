@@ -1,10 +1,12 @@
 // boomrt-loopbench, boomrt-ecu and boomrt-cpu-gaps run as a user runs them: argument errors exit 2
 // with a message; a short real loopbench run prints JSON with every key (its
-// timing values are not asserted: the machines are noisy VMs).
+// timing values are not asserted: the machines are noisy VMs); --version names each tool.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
+#include "boomrt/version.hpp"
 #include "mini_json.hpp"
 #include "run_tool.hpp"
 
@@ -13,7 +15,7 @@ namespace {
 
 TEST(LoopbenchTool, BadArgumentsExitTwoWithAMessage) {
   for (const char* args : {"", "--seconds", "--seconds abc", "--seconds 0", "--seconds 1 --rate -5",
-                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000",
+                           "--seconds 1 --frobnicate", "--seconds 1 --priority 0", "--rate 1000", "--seconds 1 --config ''",
                            "--seconds 1 --cpu 1023"}) {
     const ToolResult r = run_tool(BOOMRT_LOOPBENCH_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
@@ -110,7 +112,7 @@ TEST(CpuGapsTool, BadArgumentsExitTwoAndARunReportsGaps) {
 
 TEST(EcuTool, BadArgumentsExitTwo) {
   for (const char* args : {"", "--can", "--can vcan0 --rate 0", "--can vcan0 --rate x", "--can vcan0 --what",
-                           "--can vcan0 --controller", "--can vcan0 --controller pid"}) {
+                           "--can vcan0 --controller", "--can vcan0 --controller pid", "--can vcan0 --config ''"}) {
     const ToolResult r = run_tool(BOOMRT_ECU_EXE, args);
     EXPECT_EQ(r.exit_code, 2) << "args: " << args;
     EXPECT_NE(r.err.find("boomrt-ecu: "), std::string::npos) << r.err;
@@ -137,6 +139,16 @@ TEST(EcuTool, BadConfigExitsTwo) {
   const ToolResult r = run_tool(BOOMRT_ECU_EXE, "--can vcan0 --config /nonexistent.toml");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/nonexistent.toml"), std::string::npos) << r.err;
+}
+
+TEST(PlatformTools, VersionPrintsTheToolNameAndTheProjectVersion) {
+  const std::pair<const char*, const char*> tools[] = {
+      {BOOMRT_ECU_EXE, "boomrt-ecu"}, {BOOMRT_LOOPBENCH_EXE, "boomrt-loopbench"}, {BOOMRT_CPU_GAPS_EXE, "boomrt-cpu-gaps"}};
+  for (const auto& [exe, name] : tools) {
+    const ToolResult r = run_tool(exe, "--version");
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_EQ(r.out, std::string(name) + " " + BOOMRT_VERSION_STRING + "\n");
+  }
 }
 
 }  // namespace
