@@ -1,5 +1,4 @@
 // boomrt sim: closed-loop runs of the boom and truck against the ECU, over CAN.
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/sim/machine_loader.hpp"
 #include "boomrt/sim/scenario.hpp"
 #include "boomrt/sim/sim_run.hpp"
@@ -18,8 +18,6 @@
 namespace boomrt::cli {
 namespace {
 
-volatile bool g_stop = false;
-extern "C" void on_stop_signal(int) { g_stop = true; }
 
 const char* kDefaultScenarios = "paper-sim1,paper-sim2";
 
@@ -158,14 +156,18 @@ struct RunSim {
         std::fprintf(stderr, "boomrt sim: %s: %s\n", s.name.c_str(), error.c_str());
         return o.can_interface.empty() ? config::kConfigExitCode : 3;
       }
-      const int rc = run->run(&g_stop);
+      const int rc = run->run(&platform::shutdown_flag());
       if (rc != 0) exit_code = rc;
       if (args.has("json")) {
         std::fputs(run->summary_json().c_str(), stdout);
       } else if (rc == 0) {
         run->print_digest(stdout);
       }
-      if (g_stop) break;
+      if (platform::shutdown_requested()) {
+        // Interrupted: the run's files say so (summary "interrupted"); 128 + SIGINT as a shell reports it.
+        std::fprintf(stderr, "boomrt sim: interrupted by signal %d\n", platform::shutdown_signal_number());
+        return 128 + platform::shutdown_signal_number();
+      }
     }
     return exit_code;
   }
@@ -289,8 +291,12 @@ int cmd_sim(int argc, char** argv) {
     }
     r.payload_estimation = *p == "on";
   }
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  // SIGINT/SIGTERM set the platform's atomic flag, which the run reads each period
+  // (a second signal takes the default action).
+  if (!platform::install_shutdown_handlers()) {
+    std::fprintf(stderr, "boomrt sim: cannot install the SIGINT/SIGTERM handlers\n");
+    return 1;
+  }
   if (!args.has("json")) {
     std::printf("boomrt sim: %s, %s\n", r.config_path.c_str(),
                 r.base.can_interface.empty() ? "lockstep over the in-process bus"

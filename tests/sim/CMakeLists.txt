@@ -75,3 +75,10 @@ if(TARGET boomrt)
   set_tests_properties(sim_candump_capture_decodes_as_run_csv PROPERTIES LABELS "unit;cli;sim;crosscheck")
   boomrt_add_gtest(boomrt_candump_line_test SOURCES candump_line_test.cpp LIBS boomrt::sim_runner LABELS unit sim)
 endif()
+# Ctrl-C: the run stops at the next period, says so in its summary and exits 130.
+if(TARGET boomrt)
+  set(interrupt_dir ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run)
+  add_test(NAME sim_interrupted_run_says_so_and_exits_130
+    COMMAND sh -c "rm -rf '${interrupt_dir}'; ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario paper-sim1 --duration 3000 --no-plots --out '${interrupt_dir}' >/dev/null 2>&1 & pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?; echo exit $rc; test $rc -eq 130 && grep -q '\"interrupted\":true' '${interrupt_dir}/summary.json' && test ! -e '${interrupt_dir}/run.csv.tmp'")
+  set_tests_properties(sim_interrupted_run_says_so_and_exits_130 PROPERTIES LABELS "unit;cli;sim")
+endif()

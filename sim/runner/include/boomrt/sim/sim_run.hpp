@@ -19,6 +19,7 @@
 #include <time.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -105,7 +106,7 @@ class SimRun {
   bool prepare(std::string& error);
   // Runs to the end or until *stop turns true; writes CSV, summary and plots.
   // Returns 0, or 1 when an output could not be written.
-  int run(const volatile bool* stop);
+  int run(const std::atomic<bool>* stop);
   // A few lines for people: settling, overshoot, error, stability, faults, where the files are.
   void print_digest(std::FILE* out) const;
   // summary.json's text as run() wrote it (empty before).

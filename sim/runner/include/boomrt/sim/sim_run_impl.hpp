@@ -562,7 +562,7 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
 }
 
 template <int N>
-int SimRun<N>::run(const volatile bool* stop) {
+int SimRun<N>::run(const std::atomic<bool>* stop) {
   last_qd_ = plant_.sample().qd;
   if (o_.ecu_timing) {
     ecu_rng_.seed(o_.ecu_timing->seed);
@@ -580,7 +580,7 @@ int SimRun<N>::run(const volatile bool* stop) {
   for (std::uint64_t k = 0; k <= periods; ++k) {
     const std::uint64_t now_us = t0_us_ + k * period_us_;
     const double t_s = static_cast<double>(k) * dt_s_;
-    if (stop != nullptr && *stop) {
+    if (stop != nullptr && stop->load(std::memory_order_relaxed)) {
       interrupted = true;
       break;
     }
