@@ -4,6 +4,7 @@ boomrt_add_gtest(boomrt_control_tests
   SOURCES
     test_joint_estimator.cpp
     test_reference_generator.cpp
+    test_replan_search.cpp
     test_control_laws.cpp
     test_envelope_protection.cpp
     test_fault_monitor.cpp

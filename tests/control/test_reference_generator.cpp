@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "boom_reference_limits.hpp"
 #include "boomrt/control/reference_generator.hpp"
 
 namespace {
@@ -18,14 +19,7 @@ using boomrt::control::ReferenceStatus;
 constexpr double kDt = 1e-3;
 using Vec4 = VecN<double, 4>;
 
-ReferenceLimits<double, 4> boom_limits() {
-  ReferenceLimits<double, 4> l;
-  l.q_min << -0.26, 0.0, -0.235, 0.0;
-  l.q_max << 6.45, 1.57, 1.39, 1.32;
-  l.qd_max << 0.3, 0.2, 0.25, 0.4;
-  l.qdd_max << 0.3, 0.2, 0.3, 0.5;
-  return l;
-}
+using boomrt::test::boom_limits;
 
 // Every sample within the limits (tolerance for floating point only).
 void expect_within(const ReferenceSample<double, 4>& s, const ReferenceLimits<double, 4>& l,

@@ -17,27 +17,23 @@
 //     extrema by bisection on the monotonic pieces between them) and the first
 //     candidate that keeps every limit wins. If none does, the command is refused and
 //     the current move goes on (a bounded, counted refusal; once at rest a move to any
-//     in-range target is always possible).
-// step(dt) costs the same on every call (one polynomial per joint); step(dt, scale)
+//     in-range target is always possible). The search runs in bounded increments
+//     over the next kReplanSteps steps (replan_search.hpp), from the state the
+//     current move reaches on the last of them, where the new move then begins: the
+//     reference stays continuous, and the costliest tick stays near the steady one.
+// step(dt) costs one polynomial per joint, plus a bounded share of a search; step(dt, scale)
 // slows the motion by `scale` (envelope protection). A replan starts from the
 // reference as it moves (q and the scaled qd, qdd): a stopped reference is at rest.
 #include <cmath>
 #include <cstdint>
 
 #include "boomrt/control/joint_mask.hpp"
+#include "boomrt/control/quintic.hpp"
+#include "boomrt/control/reference_limits.hpp"
+#include "boomrt/control/replan_search.hpp"
 #include "boomrt/dynamics/types.hpp"
 
 namespace boomrt::control {
-
-template <typename S, int N>
-struct ReferenceLimits {
-  VecN<S, N> q_min = VecN<S, N>::Constant(S(-1));     // [rad] or [m]
-  VecN<S, N> q_max = VecN<S, N>::Constant(S(1));
-  VecN<S, N> qd_max = VecN<S, N>::Constant(S(0.5));   // [rad/s] or [m/s], > 0
-  VecN<S, N> qdd_max = VecN<S, N>::Constant(S(1));    // [rad/s^2] or [m/s^2], > 0
-};
-
-enum class ReferenceConfigError : unsigned char { kOk, kNonFinite, kLimitsReversed, kRateLimitNotPositive };
 
 enum class ReferenceStatus : unsigned char {
   kOk,                 // move planned (its duration may be longer than requested)
@@ -66,21 +62,6 @@ struct ReferenceCounters {
   std::uint32_t bad_dt = 0;
 };
 
-template <typename S, int N>
-ReferenceConfigError validate(const ReferenceLimits<S, N>& l) {
-  for (int i = 0; i < N; ++i) {
-    if (!is_finite(l.q_min[i]) || !is_finite(l.q_max[i]) || !is_finite(l.qd_max[i]) ||
-        !is_finite(l.qdd_max[i])) {
-      return ReferenceConfigError::kNonFinite;
-    }
-    if (l.q_min[i] > l.q_max[i]) return ReferenceConfigError::kLimitsReversed;
-    if (!(l.qd_max[i] > S(0)) || !(l.qdd_max[i] > S(0))) {
-      return ReferenceConfigError::kRateLimitNotPositive;
-    }
-  }
-  return ReferenceConfigError::kOk;
-}
-
 inline const char* to_string(ReferenceStatus s) {
   switch (s) {
     case ReferenceStatus::kOk: return "ok";
@@ -94,159 +75,20 @@ inline const char* to_string(ReferenceStatus s) {
   return "unknown reference status";
 }
 
-inline const char* to_string(ReferenceConfigError e) {
-  switch (e) {
-    case ReferenceConfigError::kOk: return "ok";
-    case ReferenceConfigError::kNonFinite: return "reference limit is not finite";
-    case ReferenceConfigError::kLimitsReversed: return "reference q_min > q_max";
-    case ReferenceConfigError::kRateLimitNotPositive: return "reference qd_max and qdd_max must be > 0";
-  }
-  return "unknown reference config error";
-}
-
-// One joint's quintic p(t) = sum c[k] t^k on [0, T].
-template <typename S>
-struct Quintic {
-  S c[6] = {S(0), S(0), S(0), S(0), S(0), S(0)};
-
-  // From (p0, v0, a0) at t = 0 to (p1, 0, 0) at t = T > 0.
-  static Quintic to_rest(S p0, S v0, S a0, S p1, S T) {
-    Quintic q;
-    const S D = p1 - p0;
-    const S T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
-    q.c[0] = p0;
-    q.c[1] = v0;
-    q.c[2] = S(0.5) * a0;
-    q.c[3] = (S(20) * D - S(12) * v0 * T - S(3) * a0 * T2) / (S(2) * T3);
-    q.c[4] = (S(-30) * D + S(16) * v0 * T + S(3) * a0 * T2) / (S(2) * T4);
-    q.c[5] = (S(12) * D - S(6) * v0 * T - a0 * T2) / (S(2) * T5);
-    return q;
-  }
-  S pos(S t) const { return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5])))); }
-  S vel(S t) const {
-    return c[1] + t * (S(2) * c[2] + t * (S(3) * c[3] + t * (S(4) * c[4] + t * S(5) * c[5])));
-  }
-  S acc(S t) const { return S(2) * c[2] + t * (S(6) * c[3] + t * (S(12) * c[4] + t * S(20) * c[5])); }
-  S jerk(S t) const { return S(6) * c[3] + t * (S(24) * c[4] + t * S(60) * c[5]); }
-};
-
-namespace detail {
-
-// Sorted points 0 = b[0] <= ... <= b[count-1] = T; between neighbours f is monotonic.
-template <typename S>
-struct Breaks {
-  S b[6] = {};
-  int count = 0;
-  void add(S t) { b[count++] = t; }
-  void sort() {  // at most 6 entries
-    for (int i = 1; i < count; ++i) {
-      for (int j = i; j > 0 && b[j] < b[j - 1]; --j) {
-        const S tmp = b[j];
-        b[j] = b[j - 1];
-        b[j - 1] = tmp;
-      }
-    }
-  }
-};
-
-constexpr int kBisectionSteps = 40;
-
-// Root of f on [lo, hi] where f(lo), f(hi) have opposite signs (f monotonic there).
-template <typename S, typename F>
-S bisect(F f, S lo, S hi) {
-  S flo = f(lo);
-  for (int k = 0; k < kBisectionSteps; ++k) {
-    const S mid = S(0.5) * (lo + hi);
-    const S fm = f(mid);
-    if ((fm < S(0)) == (flo < S(0))) {
-      lo = mid;
-      flo = fm;
-    } else {
-      hi = mid;
-    }
-  }
-  return S(0.5) * (lo + hi);
-}
-
-// Zeros of the jerk (a quadratic) in (0, T), closed form.
-template <typename S>
-Breaks<S> jerk_zeros(const Quintic<S>& p, S T) {
-  Breaks<S> br;
-  br.add(S(0));
-  const S A = S(60) * p.c[5], B = S(24) * p.c[4], C = S(6) * p.c[3];
-  const S scale = std::fabs(A) * T * T + std::fabs(B) * T + std::fabs(C);
-  if (std::fabs(A) * T * T > S(1e-12) * scale) {
-    const S disc = B * B - S(4) * A * C;
-    if (disc > S(0)) {
-      const S sq = std::sqrt(disc);
-      // Numerically stable pair.
-      const S qq = -S(0.5) * (B + (B >= S(0) ? sq : -sq));
-      const S r1 = qq / A;
-      const S r2 = qq != S(0) ? C / qq : r1;
-      if (r1 > S(0) && r1 < T) br.add(r1);
-      if (r2 > S(0) && r2 < T && r2 != r1) br.add(r2);
-    }
-  } else if (std::fabs(B) * T > S(1e-12) * scale) {
-    const S r = -C / B;
-    if (r > S(0) && r < T) br.add(r);
-  }
-  br.add(T);
-  br.sort();
-  return br;
-}
-
-// Zeros of g on [0, T], given the breaks between which g is monotonic; returned with
-// 0 and T as the breaks of g's antiderivative.
-template <typename S, typename G>
-Breaks<S> zeros_between(G g, const Breaks<S>& mono, S T) {
-  Breaks<S> br;
-  br.add(S(0));
-  for (int i = 0; i + 1 < mono.count; ++i) {
-    const S lo = mono.b[i], hi = mono.b[i + 1];
-    const S glo = g(lo), ghi = g(hi);
-    if (hi > lo && ((glo < S(0) && ghi > S(0)) || (glo > S(0) && ghi < S(0)))) {
-      br.add(bisect(g, lo, hi));
-    }
-  }
-  br.add(T);
-  br.sort();
-  return br;
-}
-
-}  // namespace detail
-
-// Largest |qd|, |qdd| and the q range of a quintic over [0, T].
-template <typename S>
-struct QuinticExtremes {
-  S qd_abs_max = S(0);
-  S qdd_abs_max = S(0);
-  S q_min = S(0);
-  S q_max = S(0);
-};
-
-template <typename S>
-QuinticExtremes<S> extremes(const Quintic<S>& p, S T) {
-  QuinticExtremes<S> e;
-  const detail::Breaks<S> j0 = detail::jerk_zeros(p, T);
-  for (int i = 0; i < j0.count; ++i) e.qdd_abs_max = std::fmax(e.qdd_abs_max, std::fabs(p.acc(j0.b[i])));
-  const detail::Breaks<S> a0 = detail::zeros_between([&p](S t) { return p.acc(t); }, j0, T);
-  for (int i = 0; i < a0.count; ++i) e.qd_abs_max = std::fmax(e.qd_abs_max, std::fabs(p.vel(a0.b[i])));
-  const detail::Breaks<S> v0 = detail::zeros_between([&p](S t) { return p.vel(t); }, a0, T);
-  e.q_min = p.pos(S(0));
-  e.q_max = e.q_min;
-  for (int i = 0; i < v0.count; ++i) {
-    const S x = p.pos(v0.b[i]);
-    e.q_min = std::fmin(e.q_min, x);
-    e.q_max = std::fmax(e.q_max, x);
-  }
-  return e;
-}
-
 template <typename S, int N>
 class ReferenceGenerator {
  public:
-  static constexpr int kCandidates = 12;
-  static constexpr double kGrowth = 1.25;  // 1.25^11 = 11.6: up to 11.6x the first candidate
+  using Search = ReplanSearch<S, N>;
+  static constexpr int kCandidates = Search::kCandidates;
+  static constexpr double kGrowth = Search::kGrowth;
+  // (candidate, joint) checks per step(): a replan's share of one tick. Two keep the
+  // costliest tick within 2x the steady one (docs/runtime.md has the counts).
+  static constexpr int kEvaluationsPerStep = 2;
+  // A replan in motion takes effect this many steps after its command, whatever the
+  // search finds (so its start state is known at the command): 30 steps for 5 joints,
+  // 30 ms at 1 kHz.
+  static constexpr int kReplanSteps =
+      (Search::kMaxEvaluations + kEvaluationsPerStep - 1) / kEvaluationsPerStep;
 
   ReferenceConfigError configure(const ReferenceLimits<S, N>& limits) {
     const ReferenceConfigError e = validate(limits);
@@ -254,7 +96,8 @@ class ReferenceGenerator {
     return e;
   }
 
-  // At rest at q (clamped into the limits): the state at start-up or after a fault reset.
+  // At rest at q (clamped into the limits): the state at start-up or after a fault
+  // reset. A replan still being searched is dropped.
   void reset(const VecN<S, N>& q) {
     for (int i = 0; i < N; ++i) {
       const S qi = is_finite(q[i]) ? q[i] : S(0.5) * (limits_.q_min[i] + limits_.q_max[i]);
@@ -266,16 +109,17 @@ class ReferenceGenerator {
     path_qdd_.setZero();
     current_.arrived = true;
     target_ = current_.q;
-    for (int i = 0; i < N; ++i) {
-      poly_[static_cast<unsigned>(i)] =
-          Quintic<S>::to_rest(current_.q[i], S(0), S(0), current_.q[i], S(1));
-    }
-    t_s_ = S(0);
-    duration_s_ = S(0);
+    hold_at(current_.q);
+    pending_steps_ = 0;
+    search_.cancel();
   }
 
   // Start a move from the current reference state to `target`, arriving after
-  // `duration_s` (or later, if the limits need more time).
+  // `duration_s` (or later, if the limits need more time). At rest the move is
+  // planned now. In motion it is accepted (kOk) and planned over the next
+  // kReplanSteps steps from the state the reference will have then (the current move
+  // goes on meanwhile; see planning()); if no duration keeps the limits, that step
+  // reports kReplanInfeasible and the current move goes on.
   ReferenceStatus command(const VecN<S, N>& target, S duration_s) {
     for (int i = 0; i < N; ++i) {
       if (!is_finite(target[i])) {
@@ -291,84 +135,43 @@ class ReferenceGenerator {
       ++counters_.refused_bad_duration;
       return ReferenceStatus::kBadDuration;
     }
-    // The rest-to-rest bound for each joint's distance is the first candidate.
-    S T_limits = S(0);
     bool at_rest = true;
-    for (int i = 0; i < N; ++i) {
-      const S D = std::fabs(target[i] - current_.q[i]);
-      T_limits = std::fmax(T_limits, S(15.0 / 8.0) * D / limits_.qd_max[i]);
-      T_limits = std::fmax(T_limits, std::sqrt(S(5.773502691896258) * D / limits_.qdd_max[i]));
-      at_rest = at_rest && current_.qd[i] == S(0) && current_.qdd[i] == S(0);
-    }
-    // A rest-to-rest move with T_limits keeps the limits by construction; a tiny slack
-    // covers rounding in the closed-form peaks.
-    S T0 = std::fmax(duration_s, T_limits * S(1.0000001));
-    if (!at_rest) {
-      // Time to stop at half the acceleration limit: the first candidate worth checking.
-      for (int i = 0; i < N; ++i) {
-        T0 = std::fmax(T0, S(2) * std::fabs(current_.qd[i]) / limits_.qdd_max[i]);
-      }
-      T0 = std::fmax(T0, S(1e-3));
-    }
-    if (!(T0 > S(0))) {
-      // Already there and at rest: nothing to move.
-      target_ = target;
-      current_.q = target;
-      t_s_ = duration_s_ = S(0);
-      for (int i = 0; i < N; ++i) {
-        poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(target[i], S(0), S(0), target[i], S(1));
-      }
-      current_.arrived = true;
-      path_qd_.setZero();
-      path_qdd_.setZero();
-      ++counters_.moves_planned;
+    for (int i = 0; i < N; ++i) at_rest = at_rest && current_.qd[i] == S(0) && current_.qdd[i] == S(0);
+    pending_duration_s_ = duration_s;
+    if (at_rest) {
+      pending_steps_ = 0;
+      const S T = first_replan_candidate(limits_, current_.q, current_.qd, target, duration_s, true);
+      adopt(current_.q, current_.qd, current_.qdd, target, T, S(0));
       return ReferenceStatus::kOk;
     }
-    S T = T0;
-    bool found = at_rest;
-    S growth = S(1);
-    for (int k = 0; k < kCandidates && !found; ++k) {
-      const S Tk = T0 * growth;
-      growth *= S(kGrowth);
-      bool ok = true;
-      for (int i = 0; i < N && ok; ++i) {
-        const Quintic<S> plan =
-            Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], Tk);
-        const QuinticExtremes<S> e = extremes(plan, Tk);
-        const S tol = S(1e-6);
-        ok = e.qd_abs_max <= limits_.qd_max[i] * (S(1) + tol) &&
-             e.qdd_abs_max <= limits_.qdd_max[i] * (S(1) + tol) &&
-             e.q_min >= limits_.q_min[i] - tol * (S(1) + std::fabs(limits_.q_min[i])) &&
-             e.q_max <= limits_.q_max[i] + tol * (S(1) + std::fabs(limits_.q_max[i]));
-      }
-      if (ok) {
-        found = true;
-        T = Tk;
-      }
-    }
-    if (!found) {
-      ++counters_.refused_infeasible;
-      return ReferenceStatus::kReplanInfeasible;
-    }
+    // In motion: the start is where the current move will be after kReplanSteps steps
+    // of the last step's dt and scale.
+    adopt_at_s_ = std::fmin(t_s_ + last_scale_ * last_dt_s_ * S(kReplanSteps), duration_s_);
+    VecN<S, N> q0, qd0, qdd0;
+    const bool done = !(adopt_at_s_ < duration_s_);
+    const S s2 = last_scale_ * last_scale_;
     for (int i = 0; i < N; ++i) {
-      poly_[static_cast<unsigned>(i)] =
-          Quintic<S>::to_rest(current_.q[i], current_.qd[i], current_.qdd[i], target[i], T);
+      const Quintic<S>& p = poly_[static_cast<unsigned>(i)];
+      q0[i] = done ? target_[i] : p.pos(adopt_at_s_);
+      qd0[i] = done ? S(0) : last_scale_ * p.vel(adopt_at_s_);
+      qdd0[i] = done ? S(0) : s2 * p.acc(adopt_at_s_);
     }
-    if (T > duration_s) ++counters_.duration_stretched;
-    ++counters_.moves_planned;
-    target_ = target;
-    t_s_ = S(0);
-    duration_s_ = T;
-    current_.arrived = false;
-    path_qd_ = current_.qd;  // the new path starts at the reference's current rates
-    path_qdd_ = current_.qdd;
+    const S T0 = first_replan_candidate(limits_, q0, qd0, target, duration_s, done);
+    if (done) {
+      search_.begin_found(q0, qd0, qdd0, target, T0);  // at rest then: the closed form holds
+    } else {
+      search_.begin(q0, qd0, qdd0, target, T0);
+    }
+    pending_steps_ = kReplanSteps;
     return ReferenceStatus::kOk;
   }
 
-  // Advance by dt_s (>= 0) and return the reference there. Same cost every call.
+  // Advance by dt_s (>= 0) and return the reference there. The same cost every call,
+  // plus at most kEvaluationsPerStep checks while a replan is searched.
   // time_scale in [0, 1] slows the motion (envelope protection): the path advances by
   // time_scale * dt_s and the returned qd, qdd are the rates along the slowed path
   // (qd * s, qdd * s^2; the s-dot term is left out, s changes slowly).
+  // status: kReplanInfeasible on the step a replan is refused, kBadDt, else kOk.
   const ReferenceSample<S, N>& step(S dt_s, S time_scale = S(1), ReferenceStatus* status = nullptr) {
     ReferenceStatus st = ReferenceStatus::kOk;
     if (!is_finite(dt_s) || dt_s < S(0) || !is_finite(time_scale) || time_scale < S(0) ||
@@ -378,7 +181,24 @@ class ReferenceGenerator {
       dt_s = S(0);
       time_scale = S(0);
     }
+    last_dt_s_ = dt_s;
+    last_scale_ = time_scale;
     t_s_ = std::fmin(t_s_ + time_scale * dt_s, duration_s_);
+    if (pending_steps_ > 0) {
+      const ReplanSearchState found = search_.advance(limits_, kEvaluationsPerStep);
+      if (--pending_steps_ == 0) {
+        if (found == ReplanSearchState::kFound) {
+          // The new move starts where the old one is now: at its start, unless the
+          // scale changed while searching (then off by the path time that made).
+          adopt(search_.start_q(), search_.start_qd(), search_.start_qdd(), search_.target(),
+                search_.duration_s(), t_s_ - adopt_at_s_);
+        } else {
+          ++counters_.refused_infeasible;
+          st = ReferenceStatus::kReplanInfeasible;
+        }
+        search_.cancel();
+      }
+    }
     const bool done = !(t_s_ < duration_s_);
     const S s2 = time_scale * time_scale;
     for (int i = 0; i < N; ++i) {
@@ -396,6 +216,12 @@ class ReferenceGenerator {
 
   const ReferenceSample<S, N>& current() const { return current_; }
   const VecN<S, N>& target() const { return target_; }
+  // A replan in motion is being searched: it takes effect in steps_to_replan() steps
+  // (or is refused then); pending_target() and pending_duration_s() are its command.
+  bool planning() const { return pending_steps_ > 0; }
+  int steps_to_replan() const { return pending_steps_; }
+  const VecN<S, N>& pending_target() const { return search_.target(); }
+  S pending_duration_s() const { return pending_duration_s_; }
   // The path's rate before time scaling: the motion the operator asked for (the
   // envelope protection predicts the margin for this).
   const VecN<S, N>& path_qd() const { return path_qd_; }
@@ -405,6 +231,36 @@ class ReferenceGenerator {
   const ReferenceLimits<S, N>& limits() const { return limits_; }
 
  private:
+  void hold_at(const VecN<S, N>& q) {
+    for (int i = 0; i < N; ++i) poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(q[i], S(0), S(0), q[i], S(1));
+    t_s_ = S(0);
+    duration_s_ = S(0);
+  }
+
+  // The move from (q0, qd0, qdd0) to target in T, entered at path time t0_s (0: its start).
+  void adopt(const VecN<S, N>& q0, const VecN<S, N>& qd0, const VecN<S, N>& qdd0, const VecN<S, N>& target, S T,
+             S t0_s) {
+    ++counters_.moves_planned;
+    target_ = target;
+    if (!(T > S(0))) {  // already there and at rest: nothing to move
+      current_.q = target;
+      hold_at(target);
+      current_.arrived = true;
+      path_qd_.setZero();
+      path_qdd_.setZero();
+      return;
+    }
+    for (int i = 0; i < N; ++i) {
+      poly_[static_cast<unsigned>(i)] = Quintic<S>::to_rest(q0[i], qd0[i], qdd0[i], target[i], T);
+    }
+    if (T > pending_duration_s_) ++counters_.duration_stretched;
+    t_s_ = std::fmin(t0_s, T);
+    duration_s_ = T;
+    current_.arrived = false;
+    path_qd_ = qd0;  // the new path starts at the reference's current rates
+    path_qdd_ = qdd0;
+  }
+
   ReferenceLimits<S, N> limits_{};
   ReferenceSample<S, N> current_{};
   VecN<S, N> target_ = VecN<S, N>::Zero();
@@ -413,6 +269,13 @@ class ReferenceGenerator {
   VecN<S, N> path_qdd_ = VecN<S, N>::Zero();
   S t_s_ = S(0);
   S duration_s_ = S(0);
+  // The replan in motion being searched, and the last step's dt and scale it predicts with.
+  Search search_{};
+  int pending_steps_ = 0;
+  S pending_duration_s_ = S(0);
+  S adopt_at_s_ = S(0);  // path time of the current move at which the replan takes effect
+  S last_dt_s_ = S(0);
+  S last_scale_ = S(1);
   ReferenceCounters counters_{};
 };
 

@@ -31,6 +31,7 @@
 #include "boomrt/can/rx_dispatcher.hpp"
 #include "boomrt/can/tilt_sensor_receiver.hpp"
 #include "boomrt/ecu/executive.hpp"
+#include "boomrt/ecu/tick_path.hpp"
 #include "boomrt/ecu/transition_log.hpp"
 
 namespace boomrt::ecu {
@@ -185,6 +186,7 @@ class EcuNode {
   void step(std::uint64_t now_us, std::uint32_t overruns_since_last, TxFrames& tx) {
     ++counters_.ticks;
     tx.count = 0;
+    paths_ = 0;
     in_.now_us = now_us;
 
     // Joint positions: the last complete sample, fresh when it arrived since the last tick.
@@ -236,20 +238,29 @@ class EcuNode {
     if (out_.fault.entered) {
       transitions_.record({now_us, counters_.ticks, out_.fault.previous, out_.fault.state, out_.fault.cause});
     }
-    if (new_set_point) set_point_refused_ = out_.counters.set_points_refused != refused_before;
+    // A set point in motion may be refused ticks later, when its replan is decided.
+    const bool refused = out_.counters.set_points_refused != refused_before;
+    set_point_refused_ = new_set_point ? refused : (set_point_refused_ || refused);
 
     // Every tick: the joint commands.
     commands_.mode = out_.mode;
     for (int i = 0; i < N; ++i) commands_.effort_Nm_or_N[static_cast<std::size_t>(i)] = out_.command.effort[i];
     send(commands_tx_, commands_, tx);
 
-    if (due(now_us, next_telemetry_us_, kEcuTelemetryPeriodUs)) send_telemetry(tx);
+    const bool telemetry_due = due(now_us, next_telemetry_us_, kEcuTelemetryPeriodUs);
+    if (telemetry_due) send_telemetry(tx);
     // Heartbeat and status at 10 Hz, and at once on every change of state, so a
     // listener times the ECU's reactions to the tick, not to the 100 ms slot.
     const bool status_due = due(now_us, next_status_us_, kEcuStatusPeriodUs);
     if (status_due || out_.fault.entered) send_status(now_us, tx);
     if (status_due) send_payload(tx);
+    paths_ = out_.paths | (telemetry_due ? tick_path::kTelemetry : TickPaths{0}) |
+             (status_due || out_.fault.entered ? tick_path::kStatus : TickPaths{0}) |
+             (status_due ? tick_path::kPayloadReport : TickPaths{0});
   }
+
+  // The paths the last step() took (tick_path.hpp): the executive's and the telemetry's.
+  TickPaths paths() const { return paths_; }
 
   const TickInput<S, N>& input() const { return in_; }
   const TickOutput<S, N>& output() const { return out_; }
@@ -380,6 +391,7 @@ class EcuNode {
   std::uint8_t last_sequence_ = 0;
   bool have_set_point_ = false;
   bool set_point_refused_ = false;
+  TickPaths paths_ = 0;
   EcuNodeCounters counters_{};
   Transitions transitions_{};
 };

@@ -27,6 +27,7 @@
 #include "boomrt/control/payload_estimator.hpp"
 #include "boomrt/control/payload_sample_filter.hpp"
 #include "boomrt/control/reference_generator.hpp"
+#include "boomrt/ecu/tick_path.hpp"
 #include "boomrt/control/supervision.hpp"
 #include "boomrt/can/joint_commands.hpp"
 #include "boomrt/dynamics/boom.hpp"
@@ -216,6 +217,7 @@ struct TickOutput {
   control::PayloadReport<S> payload_estimate{};  // the estimator's latest report
   control::PayloadBelief<S> payload{};           // what the models use this tick
   ExecutiveCounters counters{};
+  TickPaths paths = 0;  // the paths this tick took (tick_path.hpp)
 };
 
 template <typename S, int N>
@@ -305,7 +307,11 @@ class Executive {
     // was not kEffort) are predicted at rest.
     const control::JointMask held = last_mode_ == can::CommandMode::kEffort ? control::JointMask{0}
                                                                             : control::all_joints<N>();
+    const std::uint32_t reacquired_before = estimator_.counters().reacquired;
     out.estimator = estimator_.step(in.q_measured, in.fresh, dt, in.skipped_ticks, held);
+    TickPaths paths = 0;
+    paths |= out.estimator.status == control::EstimatorStatus::kOk ? TickPaths{0} : tick_path::kSamplesMissing;
+    paths |= estimator_.counters().reacquired != reacquired_before ? tick_path::kReacquired : TickPaths{0};
     out.estimate = estimator_.state();
     const control::JointState<S, N>& x = out.estimate;
 
@@ -321,6 +327,7 @@ class Executive {
       pbase.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, chassis_roll(in), chassis_pitch(in), boom.mount_yaw_rad);
       payload_estimator_.update(boom, data_, payload_filter_.q(), payload_filter_.qd(), payload_filter_.qdd(),
                                 in.effort_measured, pbase);
+      paths |= tick_path::kPayloadUpdate;
     }
     out.payload_estimate = payload_estimator_.report();
     out.payload = payload_belief_.update(out.payload_estimate);
@@ -345,13 +352,19 @@ class Executive {
     fin.supervision = supervisor_.step(last_reference_q_, x.q, last_saturated_, was_running_);
     out.fault = fault_.step(fin);
     const bool run = out.fault.state == control::SystemState::kRun;
+    paths |= run ? TickPaths{0} : tick_path::kNotRunning;
+    paths |= fin.attitude_valid ? TickPaths{0} : tick_path::kAttitudeInvalid;
     if (out.fault.entered) {
+      paths |= tick_path::kTransition;
       // A move that HOLD interrupted is remembered; FAULT and INIT forget it.
       const bool from_run = out.fault.previous == control::SystemState::kRun;
       if (from_run && out.fault.state == control::SystemState::kHold) {
-        resume_pending_ = !reference_.current().arrived;
-        resume_target_ = reference_.target();
-        resume_remaining_s_ = reference_.duration_s() - reference_.elapsed_s();
+        // A replan still searched is the operator's latest set point: that one resumes.
+        const bool planning = reference_.planning();
+        resume_pending_ = planning || !reference_.current().arrived;
+        resume_target_ = planning ? reference_.pending_target() : reference_.target();
+        resume_remaining_s_ =
+            planning ? reference_.pending_duration_s() : reference_.duration_s() - reference_.elapsed_s();
       } else if (out.fault.state != control::SystemState::kRun) {
         resume_pending_ = false;
       }
@@ -361,8 +374,10 @@ class Executive {
       // point still stands, and is only repeated, not re-sent.
       reference_.reset(x.q);
       if (run && out.fault.previous == control::SystemState::kHold && resume_pending_) {
+        // From rest (the reset above): planned at once.
         const bool ok = reference_.command(resume_target_, resume_remaining_s_) == control::ReferenceStatus::kOk;
         ok ? ++counters_.moves_resumed : ++counters_.set_points_refused;
+        paths |= tick_path::kSetPointAtRest;
       }
       resume_pending_ = resume_pending_ && !run;
     }
@@ -374,6 +389,7 @@ class Executive {
       last_set_point_seq_ = in.set_point_seq;
       bool ok = run;
       if (ok && out.payload.overload) {
+        paths |= tick_path::kOverloadCheck;
         const Vec3<S> g_now = truck::gravity_in_truck(truck.gravity_mps2, chassis_roll(in), chassis_pitch(in));
         const S m_now = truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, x.q, g_now), g_now);
         const S m_target =
@@ -382,7 +398,10 @@ class Executive {
         counters_.overload_refused_set_points += static_cast<std::uint32_t>(!ok);
       }
       ok = ok && reference_.command(in.set_point, in.move_time_s) == control::ReferenceStatus::kOk;
-      ok ? ++counters_.set_points_accepted : ++counters_.set_points_refused;
+      // In motion the replan is searched over the next ticks: counted when decided (step 7).
+      const bool planning = ok && reference_.planning();
+      if (!planning) ok ? ++counters_.set_points_accepted : ++counters_.set_points_refused;
+      paths |= ok && !planning ? tick_path::kSetPointAtRest : TickPaths{0};
     }
 
     // 4. The boom's wrench on the truck on its slope, from the estimated motion.
@@ -404,19 +423,17 @@ class Executive {
     truck::TruckInputs<S> tin;
     tin.cg_wrench = out.cg_wrench;
     tin.gravity_mps2 = g_truck;
-    if (seed_truck_ || (out.fault.entered && out.fault.previous == control::SystemState::kInit)) {
-      // Start the ride model at rest under the boom as it is now, not with a jump
-      // (a quasi-static solve, on these ticks only).
+    // Start the ride model at rest under the boom as it is now, not with a jump: a
+    // quasi-static solve on every INIT tick and on the tick that enters RUN from INIT,
+    // one a tick (so no tick pays for several). Under a measured attitude the slope
+    // depends on the lean the solve finds; each tick's solve starts from the lean the
+    // last one found, so the INIT ticks are fixed-point passes (the lean per unit of
+    // slope is ~0.1: three ticks leave ~1e-3 of the first error), and the ride model
+    // does not start off its equilibrium and drift.
+    if (seed_truck_ || out.fault.state == control::SystemState::kInit ||
+        (out.fault.entered && out.fault.previous == control::SystemState::kInit)) {
+      paths |= tick_path::kTruckSeeded;
       truck_data_.state = truck::assess_truck(truck, tin, config_.stability).equilibrium;
-      // Under a measured attitude the slope depends on the lean the solve finds: a few
-      // fixed-point passes (the lean per unit of slope is ~0.1, so three leave ~1e-3 of
-      // the first error), or the ride model starts off its equilibrium and drifts.
-      truck::TruckInputs<S> seed = tin;
-      for (int pass = 0; pass < kSeedPasses && measured; ++pass) {
-        seed.gravity_mps2 = truck::gravity_in_truck(truck.gravity_mps2, in.chassis_roll_rad - model_lean_roll(),
-                                                    in.chassis_pitch_rad - model_lean_pitch());
-        truck_data_.state = truck::assess_truck(truck, seed, config_.stability).equilibrium;
-      }
       seed_truck_ = false;
     }
     if (truck::truck_step(truck, truck_data_, tin, dt) != truck::StepStatus::kOk) ++counters_.truck_rejected_steps;
@@ -444,13 +461,23 @@ class Executive {
         truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, q_pred, g_leaning), g_leaning);
     out.envelope = envelope_.limit(reference_.path_qd(), out.margin, out.margin_predicted, out.payload.overload,
                                    out.payload.unweighed);
-    if (out.envelope.velocity_scale < S(1)) ++counters_.envelope_limited_ticks;
+    if (out.envelope.velocity_scale < S(1)) {
+      ++counters_.envelope_limited_ticks;
+      paths |= tick_path::kEnvelopeSlowing;
+    }
     if (out.envelope.reason == control::EnvelopeReason::kMarginInvalid && run) {
       pending_fault_ = control::FaultCause::kStabilityInvalid;
     }
 
     // 7. Reference, slowed by the envelope (held still outside RUN).
-    out.reference = reference_.step(run ? dt : S(0), run ? out.envelope.velocity_scale : S(0));
+    //    A replan in motion takes its share of the search here; decided, it is counted.
+    const bool searching = reference_.planning();
+    const std::uint32_t planned_before = reference_.counters().moves_planned;
+    control::ReferenceStatus ref_status = control::ReferenceStatus::kOk;
+    out.reference = reference_.step(run ? dt : S(0), run ? out.envelope.velocity_scale : S(0), &ref_status);
+    paths |= searching ? tick_path::kReplanSearch : TickPaths{0};
+    counters_.set_points_accepted += static_cast<std::uint32_t>(searching && reference_.counters().moves_planned != planned_before);
+    counters_.set_points_refused += static_cast<std::uint32_t>(ref_status == control::ReferenceStatus::kReplanInfeasible);
 
     // 8. Control law for the state. Gravity torques are computed every tick so the
     //    cost does not depend on the state.
@@ -475,6 +502,7 @@ class Executive {
         // effort), so the efforts measured are its static load and nothing sags under
         // a payload heavier than believed.
         effort = out.payload.unweighed ? VecN<S, N>(VecN<S, N>::Zero()) : tracking;
+        paths |= out.payload.unweighed ? tick_path::kWeighingHold : TickPaths{0};
         out.mode = out.payload.unweighed ? can::CommandMode::kHold : can::CommandMode::kEffort;
         break;
       case control::Actuation::kHoldPosition:
@@ -504,6 +532,7 @@ class Executive {
     last_saturated_ = out.command.saturated;
     was_running_ = run;
     out.counters = counters_;
+    out.paths = paths;
     return ExecutiveStatus::kOk;
   }
 
@@ -517,7 +546,6 @@ class Executive {
   const Model<S, N>& believed_model() const { return model_; }
 
  private:
-  static constexpr int kSeedPasses = 3;
 
   // The sprung body's lean the ride model has, where the truck leans.
   // The chassis attitude before this tick's ride step: measured, or the slope plus the
