@@ -69,8 +69,10 @@ double p99_ratio(const platform::LoopStatsSnapshot& loop, const CyclictestResult
 
 void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeReport& rt,
                  const platform::LoopStatsSnapshot& s, const CyclictestResult& ct, std::size_t allocations,
-                 const loopbench::SyntheticTickCounters& tc) {
-  std::printf("boomrt-loopbench: %.0f Hz for %.1f s, %s\n", o.rate_hz, o.seconds, o.rt ? "--rt" : "no --rt");
+                 const loopbench::SyntheticTick& tick) {
+  const loopbench::SyntheticTickCounters& tc = tick.counters();
+  std::printf("boomrt-loopbench: %.0f Hz for %.1f s, %s, workload %s\n", o.rate_hz, o.seconds,
+              o.rt ? "--rt" : "no --rt", loopbench::to_string(o.workload));
   std::printf("  scheduling: ");
   platform::print_realtime_report(stdout, rt);
   if (o.prepare_lead_us > 0) {
@@ -88,6 +90,13 @@ void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeR
   if (ct.ran) print_row("cyclictest latency", ct.latency);
   print_row("boomrt wake latency", s.wake_latency);
   print_row("boomrt compute", s.compute);
+  for (int c = 0; c < ecu::kTickPathClasses; ++c) {
+    const auto cls = static_cast<ecu::TickPathClass>(c);
+    const platform::DistributionSummary d = tick.compute_by_path(cls).summary_us();
+    if (d.count == 0) continue;
+    const std::string label = std::string("  ") + ecu::to_string(cls) + " (" + std::to_string(d.count) + ")";
+    print_row(label.c_str(), d);
+  }
   const double ratio = p99_ratio(s, ct);
   if (std::isfinite(ratio)) {
     std::printf("  p99 wake latency, boomrt / cyclictest: %.2f\n", ratio);
@@ -96,8 +105,10 @@ void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeR
               static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
               static_cast<unsigned long long>(s.overrun_ticks), static_cast<unsigned long long>(s.ticks_degraded),
               allocations);
-  std::printf("  CAN round trip: %llu samples decoded, %llu missing, %llu position and %llu wrench mismatches\n",
+  std::printf("  CAN round trip: %llu samples decoded, %llu missing, %llu withheld, %llu position and %llu wrench "
+              "mismatches\n",
               static_cast<unsigned long long>(tc.samples_decoded), static_cast<unsigned long long>(tc.samples_missing),
+              static_cast<unsigned long long>(tc.samples_withheld),
               static_cast<unsigned long long>(tc.position_mismatches),
               static_cast<unsigned long long>(tc.wrench_mismatches));
   std::printf("  percentiles: boomrt from bins %.2f %% wide, cyclictest from 1 us bins%s\n",
@@ -107,16 +118,18 @@ void print_table(const loopbench::LoopbenchOptions& o, const platform::RealtimeR
 
 void print_json(const loopbench::LoopbenchOptions& o, const platform::RealtimeReport& rt,
                 const platform::LoopStatsSnapshot& s, const CyclictestResult& ct, std::size_t allocations,
-                const loopbench::SyntheticTickCounters& tc) {
+                const loopbench::SyntheticTick& tick) {
+  const loopbench::SyntheticTickCounters& tc = tick.counters();
   std::printf("{\"rate_hz\": %.3f, \"seconds\": %.3f, \"rt\": %s, ", o.rate_hz, o.seconds, o.rt ? "true" : "false");
+  std::printf("\"workload\": \"%s\", ", loopbench::to_string(o.workload));
   std::printf("\"sched_fifo\": %s, \"memory_locked\": %s, ", rt.sched_fifo ? "true" : "false",
               rt.memory_locked ? "true" : "false");
   std::printf("\"ticks\": %llu, \"overruns\": %llu, \"overrun_ticks\": %llu, \"degraded_ticks\": %llu, ",
               static_cast<unsigned long long>(s.ticks), static_cast<unsigned long long>(s.overruns),
               static_cast<unsigned long long>(s.overrun_ticks), static_cast<unsigned long long>(s.ticks_degraded));
   std::printf("\"allocations\": %zu, ", allocations);
-  std::printf("\"can_samples_decoded\": %llu, \"can_mismatches\": %llu, ",
-              static_cast<unsigned long long>(tc.samples_decoded),
+  std::printf("\"can_samples_decoded\": %llu, \"can_samples_withheld\": %llu, \"can_mismatches\": %llu, ",
+              static_cast<unsigned long long>(tc.samples_decoded), static_cast<unsigned long long>(tc.samples_withheld),
               static_cast<unsigned long long>(tc.position_mismatches + tc.wrench_mismatches));
   std::printf("\"histogram_resolution\": %.5f, ", s.histogram_resolution);
   std::printf("\"cpu\": %d, \"prepare_lead_us\": %.3f, \"prepares\": %llu, \"late_prepares\": %llu, "
@@ -125,6 +138,21 @@ void print_json(const loopbench::LoopbenchOptions& o, const platform::RealtimeRe
               static_cast<unsigned long long>(s.late_prepares), s.prepare_max_us);
   std::printf("\"compute_us\": ");
   platform::write_summary_json(stdout, s.compute);
+  // Per path class (tick_path.hpp): the tick's own clock around its body; every
+  // class is present, count 0 when no tick took it.
+  std::printf(", \"compute_by_path_us\": {");
+  for (int c = 0; c < ecu::kTickPathClasses; ++c) {
+    const auto cls = static_cast<ecu::TickPathClass>(c);
+    std::printf("%s\"%s\": ", c == 0 ? "" : ", ", ecu::to_string(cls));
+    platform::write_summary_json(stdout, tick.compute_by_path(cls).summary_us());
+  }
+  std::printf("}, \"ticks_by_path\": {");
+  for (int c = 0; c < ecu::kTickPathClasses; ++c) {
+    const auto cls = static_cast<ecu::TickPathClass>(c);
+    std::printf("%s\"%s\": %llu", c == 0 ? "" : ", ", ecu::to_string(cls),
+                static_cast<unsigned long long>(tick.compute_by_path(cls).count()));
+  }
+  std::printf("}");
   std::printf(", \"wake_latency_us\": ");
   platform::write_summary_json(stdout, s.wake_latency);
   std::printf(", \"cyclictest\": ");
@@ -187,7 +215,7 @@ int main(int argc, char** argv) {
   const std::uint64_t period_ns = static_cast<std::uint64_t>(std::llround(1e9 / opt.rate_hz));
   const std::uint64_t ticks = static_cast<std::uint64_t>(std::llround(opt.seconds * opt.rate_hz));
   auto tick = std::make_unique<loopbench::SyntheticTick>();  // 100+ KiB: off the stack
-  if (!tick->init(machine, static_cast<double>(period_ns) * 1e-9, error)) {
+  if (!tick->init(machine, static_cast<double>(period_ns) * 1e-9, error, opt.workload)) {
     std::fprintf(stderr, "boomrt-loopbench: %s\n", error.c_str());
     return 1;
   }
@@ -234,9 +262,9 @@ int main(int argc, char** argv) {
 
   const platform::LoopStatsSnapshot stats = loop.statistics().snapshot();
   if (opt.json) {
-    print_json(opt, rt, stats, ct, allocations, tick->counters());
+    print_json(opt, rt, stats, ct, allocations, *tick);
   } else {
-    print_table(opt, rt, stats, ct, allocations, tick->counters());
+    print_table(opt, rt, stats, ct, allocations, *tick);
   }
   if (exit == platform::LoopExit::kSleepFailed) {
     std::fprintf(stderr, "boomrt-loopbench: clock_nanosleep failed (errno %d)\n", time.last_errno());

@@ -13,9 +13,30 @@ namespace boomrt::loopbench {
 using platform::parse_double;
 using platform::parse_int;
 
+const char* to_string(Workload w) {
+  switch (w) {
+    case Workload::kSteady: return "steady";
+    case Workload::kSetPoints: return "setpoints";
+    case Workload::kFaults: return "faults";
+    case Workload::kMixed: return "mixed";
+  }
+  return "?";
+}
+
+bool parse_workload(const char* s, Workload& out) {
+  for (const Workload w : {Workload::kSteady, Workload::kSetPoints, Workload::kFaults, Workload::kMixed}) {
+    if (std::strcmp(s, to_string(w)) == 0) {
+      out = w;
+      return true;
+    }
+  }
+  return false;
+}
+
 const char* loopbench_usage() {
   return "usage: boomrt-loopbench --seconds S [--rate HZ] [--rt] [--priority P] [--cpu N]\n"
          "                        [--prepare-lead-us US] [--config FILE] [--no-cyclictest] [--json]\n"
+         "                        [--workload steady|setpoints|faults|mixed]\n"
          "  Runs the 1 kHz loop with the synthetic tick (RNE, wrenches, mass matrix, CAN\n"
          "  round trip over the in-process bus) for S seconds, right after cyclictest with\n"
          "  the same period and duration, and prints both side by side.\n"
@@ -28,6 +49,13 @@ const char* loopbench_usage() {
          "                   of its state, spin to the release (default 0: off)\n"
          "  --config FILE    machine file (default " BOOMRT_DEFAULT_CONFIG ")\n"
          "  --no-cyclictest  skip the cyclictest run (\"cyclictest\": null)\n"
+         "  --workload W     what the bus carries besides the sweep (default mixed):\n"
+         "                   steady     a new target every 5 s, each planned at rest\n"
+         "                   setpoints  a new target every 1.5 s, mid-move: replans\n"
+         "                   faults     steady, and the positions withheld 25 ticks every\n"
+         "                              2 s: HOLD, re-acquisition, back to RUN\n"
+         "                   mixed      setpoints and faults; the compute time is also\n"
+         "                              reported per path class (docs/runtime.md)\n"
          "  --json           one JSON object on stdout instead of the table\n";
 }
 
@@ -86,6 +114,13 @@ ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOp
       if (v == nullptr) return ParseOutcome::kError;
       if (!parse_double(v, out.prepare_lead_us) || !(out.prepare_lead_us >= 0) || out.prepare_lead_us > 1e6) {
         error = std::string("--prepare-lead-us: '") + v + "' is not a time in us in [0, 1e6]";
+        return ParseOutcome::kError;
+      }
+    } else if (std::strcmp(arg, "--workload") == 0) {
+      const char* v = value_of("--workload");
+      if (v == nullptr) return ParseOutcome::kError;
+      if (!parse_workload(v, out.workload)) {
+        error = std::string("--workload: '") + v + "' is not one of steady, setpoints, faults, mixed";
         return ParseOutcome::kError;
       }
     } else if (std::strcmp(arg, "--config") == 0) {

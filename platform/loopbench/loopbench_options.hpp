@@ -5,6 +5,16 @@
 
 namespace boomrt::loopbench {
 
+// What the synthetic tick's bus carries besides the joint-position sweep.
+//   steady:    a set point at 10 Hz, a new target every 5 s, each move (4 s) from rest
+//   setpoints: a new target every 1.5 s, so most arrive mid-move and replan
+//   faults:    the steady schedule, and the joint positions withheld for 25 ticks
+//              every 2 s (HOLD, predicted ticks, re-acquisition, back to RUN)
+//   mixed:     setpoints and faults together
+enum class Workload : unsigned char { kSteady, kSetPoints, kFaults, kMixed };
+const char* to_string(Workload w);
+bool parse_workload(const char* s, Workload& out);
+
 struct LoopbenchOptions {
   double seconds = 0;        // required, (0, 86400]
   double rate_hz = 1000;     // [1, 100000]
@@ -14,6 +24,7 @@ struct LoopbenchOptions {
   int cpu = -1;              // pin the loop and cyclictest to this CPU (-1: the first CPU allowed)
   double prepare_lead_us = 0;  // LoopConfig::prepare_lead_ns in us; 0: off, < the period
   bool run_cyclictest = true;
+  Workload workload = Workload::kMixed;
   std::string config_path;   // the machine file (default: the source tree's config/f450_boom.toml)
 };
 

@@ -1,5 +1,7 @@
 #include "synthetic_tick.hpp"
 
+#include <time.h>
+
 #include <limits>
 
 #include <cmath>
@@ -16,6 +18,19 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr std::uint64_t kSetPointPeriodUs = 100000;  // the operator console's 10 Hz
 constexpr std::uint64_t kNewTargetEvery = 50;        // set-point samples: a new target every 5 s
+constexpr std::uint64_t kNewTargetEveryBusy = 15;    // setpoints, mixed: every 1.5 s, mid-move
+// faults, mixed: the sensor withholds kWithheldTicks samples every kWithholdEvery ticks,
+// from kFirstWithheldTick (longer than the fault machine's input age: HOLD; longer
+// than the estimator's re-acquisition gap: joints re-seeded).
+constexpr std::uint64_t kWithholdEvery = 2000;
+constexpr std::uint64_t kWithheldTicks = 25;
+constexpr std::uint64_t kFirstWithheldTick = 500;
+
+std::uint64_t monotonic_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000000U + static_cast<std::uint64_t>(ts.tv_nsec);
+}
 
 // The monitor's filter: the CG wrench's frames, exact id and DLC.
 hal::CanFilterList wrench_filters(const can::CanAddressing& a) {
@@ -39,7 +54,10 @@ hal::CanFilterList ecu_filters(const can::CanAddressing& a, const ecu::TiltSenso
 
 SyntheticTick::SyntheticTick() noexcept : bus_(clock_) {}
 
-bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error) {
+bool SyntheticTick::init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error,
+                         Workload workload) {
+  workload_ = workload;
+  for (platform::DurationHistogram& h : compute_by_path_) h.reset();
   config::ConfigError err;
   if (!config::build_model_from(cfg, model_, err)) {
     error = err.to_string();
@@ -114,6 +132,7 @@ void SyntheticTick::on_overrun(std::uint32_t skipped_deadlines, std::uint64_t no
 
 platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept {
   static_cast<void>(deadline_us);
+  const std::uint64_t start_ns = monotonic_ns();
   ++counters_.ticks;
   clock_.now_us_ = now_us;
   if (!node_configured_) {
@@ -127,7 +146,11 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
   }
   bool degraded = false;
   VecN<double, kJoints> q_true;
-  trajectory(static_cast<double>(tick_index_++) * period_s_, q_true);
+  const std::uint64_t index = tick_index_++;
+  trajectory(static_cast<double>(index) * period_s_, q_true);
+  const bool faults = workload_ == Workload::kFaults || workload_ == Workload::kMixed;
+  const bool withheld = faults && index >= kFirstWithheldTick &&
+                        (index - kFirstWithheldTick) % kWithholdEvery < kWithheldTicks;
 
   // Sensor -> bus: this cycle's sample, three frames with one alive counter.
   can::JointPositions<double, kJoints> sent;
@@ -137,16 +160,20 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
     ++counters_.encode_failures;
     degraded = true;
   }
-  position_counter_ = can::next_alive_counter(position_counter_);
+  // A withheld sample is not sent at all: the sensor's counter resumes where it paused.
+  if (!withheld) position_counter_ = can::next_alive_counter(position_counter_);
   last_sent_ = sent;
   for (const can::Frame& f : pos_frames) {
+    if (withheld) break;
     if (sensor_->send(f) != hal::CanStatus::kOk) ++counters_.send_failures;
   }
+  counters_.samples_withheld += static_cast<std::uint64_t>(withheld);
 
   // Operator -> bus at 10 Hz: the middle of the range, then 30 % of the way to either end.
   if (now_us >= next_set_point_us_) {
     next_set_point_us_ += kSetPointPeriodUs;
-    if (counters_.set_points_sent % kNewTargetEvery == 0) ++set_point_sequence_;
+    const bool busy = workload_ == Workload::kSetPoints || workload_ == Workload::kMixed;
+    if (counters_.set_points_sent % (busy ? kNewTargetEveryBusy : kNewTargetEvery) == 0) ++set_point_sequence_;
     can::SetPoint<double, kJoints> sp;
     const double side = (set_point_sequence_ % 2U) != 0U ? 0.3 : -0.3;
     for (std::size_t i = 0; i < static_cast<std::size_t>(kJoints); ++i) {
@@ -199,7 +226,7 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
         degraded = true;
       }
     }
-  } else {
+  } else if (!withheld) {
     ++counters_.samples_missing;
     degraded = true;
   }
@@ -230,6 +257,7 @@ platform::TickStatus SyntheticTick::tick(std::uint64_t now_us, std::uint64_t dea
       }
     }
   }
+  compute_by_path_[static_cast<std::size_t>(ecu::tick_path_class(node_.paths()))].record(monotonic_ns() - start_ns);
   return degraded ? platform::TickStatus::kDegraded : platform::TickStatus::kOk;
 }
 

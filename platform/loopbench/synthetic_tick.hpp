@@ -2,7 +2,10 @@
 // The loop benchmark's tick: the ECU's whole cycle on the default 5-joint boom,
 // the same EcuNode as boomrt-ecu, with real CAN frames over the in-process bus.
 //   sensor node:   joint positions of a smooth trajectory -> 3 E2E-protected frames
-//   operator node: a SetPoint at 10 Hz, a new target every 5 s -> 4 frames
+//   operator node: a SetPoint at 10 Hz, a new target every 5 s (every 1.5 s with
+//                  the setpoints and mixed workloads: mid-move, a replan) -> 4 frames
+//   faults:        with the faults and mixed workloads the sensor withholds 25
+//                  samples every 2 s (HOLD, re-acquisition, back to RUN)
 //   tilt sensor:   with [sensors.tilt] present, SSI2 at 100 Hz (a 2 deg side slope)
 //   ECU:           receive -> EcuNode (dispatch: decode, CRC, alive counter; one
 //                  executive tick: estimator, fault machine, RNE wrench, truck step
@@ -10,7 +13,9 @@
 //                  joint commands and the rate-divided telemetry) -> send
 //   monitor node:  receives and decodes the CG wrench (the round trip's far end)
 // Decoded values are checked against what was sent; a mismatch or a missing sample
-// makes the tick kDegraded and is counted. No heap after init().
+// makes the tick kDegraded and is counted (a withheld one is counted apart). Each
+// tick's own compute time goes into a histogram of its path class (the EcuNode's
+// TickPaths, tick_path.hpp). No heap after init().
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -19,16 +24,20 @@
 #include "boomrt/can/rx_dispatcher.hpp"
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/ecu/ecu_node.hpp"
+#include "boomrt/ecu/tick_path.hpp"
 #include "boomrt/hal/in_process_bus.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
+#include "boomrt/platform/duration_histogram.hpp"
 #include "boomrt/platform/tick.hpp"
+#include "loopbench_options.hpp"
 
 namespace boomrt::loopbench {
 
 struct SyntheticTickCounters {
   std::uint64_t ticks = 0;
   std::uint64_t samples_decoded = 0;      // ticks with a fresh joint-position sample at the ECU
-  std::uint64_t samples_missing = 0;      // ticks without one
+  std::uint64_t samples_missing = 0;      // ticks without one, not withheld
+  std::uint64_t samples_withheld = 0;     // samples the faults workload kept off the bus
   std::uint64_t position_mismatches = 0;  // decoded position off by more than the 1e-6 quantum
   std::uint64_t set_points_sent = 0;      // SetPoint samples from the operator node
   std::uint64_t wrenches_decoded = 0;     // complete CG wrench samples at the monitor (100 Hz)
@@ -47,7 +56,8 @@ class SyntheticTick final : public platform::Tick {
 
   // Builds the models, configures the ECU node from the machine file and attaches
   // the four bus nodes; false and error set on failure.
-  bool init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error);
+  bool init(const config::MachineConfig<kJoints>& cfg, double period_s, std::string& error,
+            Workload workload = Workload::kSteady);
 
   platform::TickStatus tick(std::uint64_t now_us, std::uint64_t deadline_us) noexcept override;
   // Warm-up before the release (LoopConfig::prepare_lead_ns): a copy of the ECU
@@ -58,6 +68,10 @@ class SyntheticTick final : public platform::Tick {
   void on_overrun(std::uint32_t skipped_deadlines, std::uint64_t now_us) noexcept override;
 
   const SyntheticTickCounters& counters() const noexcept { return counters_; }
+  // The compute time of the ticks of one path class (ecu::tick_path_class).
+  const platform::DurationHistogram& compute_by_path(ecu::TickPathClass c) const noexcept {
+    return compute_by_path_[static_cast<std::size_t>(c)];
+  }
   const Node& node() const noexcept { return node_; }
   // The ECU's bus node (after a successful init()).
   const hal::InProcessNode& ecu_port() const noexcept { return *ecu_; }
@@ -77,6 +91,8 @@ class SyntheticTick final : public platform::Tick {
   can::JointPositions<double, kJoints> last_sent_{};  // the sensor's last sample
   std::array<double, kJoints> mid_{}, amplitude_{}, omega_{};
   double period_s_ = 1e-3;
+  Workload workload_ = Workload::kSteady;
+  std::array<platform::DurationHistogram, ecu::kTickPathClasses> compute_by_path_{};
 
   // The bus stamps frames with the loop's time, so the run is the same on a fake clock.
   class TickClock final : public hal::Clock {

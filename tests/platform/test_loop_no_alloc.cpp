@@ -56,25 +56,41 @@ TEST(LoopNoAllocation, HundredThousandTicksWithOverruns) {
   EXPECT_GT(loop.statistics().overruns(), 0U);  // the run did exercise the skip path
 }
 
-TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
+// kSyntheticTicks of the synthetic tick with `workload` on a fake clock, counting
+// the heap allocations the loop makes and its degraded ticks.
+std::unique_ptr<loopbench::SyntheticTick> run_synthetic(loopbench::Workload workload, std::size_t& allocations,
+                                                        std::uint64_t& degraded_ticks) {
   config::MachineConfig<5> machine;
   config::ConfigError err;
-  ASSERT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err))
-      << err.to_string();
+  if (!config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err)) {
+    ADD_FAILURE() << err.to_string();
+    return nullptr;
+  }
   auto tick = std::make_unique<loopbench::SyntheticTick>();
   std::string error;
-  ASSERT_TRUE(tick->init(machine, 1e-3, error)) << error;
+  if (!tick->init(machine, 1e-3, error, workload)) {
+    ADD_FAILURE() << error;
+    return nullptr;
+  }
   test::FakeTimeSource time;
   LoopConfig c;
   c.max_ticks = kSyntheticTicks;
   PeriodicLoop loop(time, c);
   std::atomic<bool> stop{false};
-  std::size_t allocations = 0;
   {
     test::AllocationScope scope;
     EXPECT_EQ(loop.run(*tick, stop), LoopExit::kTickLimit);
     allocations = scope.allocations();
   }
+  degraded_ticks = loop.statistics().snapshot().ticks_degraded;
+  return tick;
+}
+
+TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
+  std::size_t allocations = 0;
+  std::uint64_t degraded_ticks = 0;
+  const auto tick = run_synthetic(loopbench::Workload::kSteady, allocations, degraded_ticks);
+  ASSERT_NE(tick, nullptr);
   EXPECT_EQ(allocations, 0U);
   const loopbench::SyntheticTickCounters& k = tick->counters();
   EXPECT_EQ(k.ticks, kSyntheticTicks);
@@ -90,7 +106,34 @@ TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
   EXPECT_EQ(k.position_mismatches, 0U);
   EXPECT_EQ(k.wrench_mismatches, 0U);
   EXPECT_EQ(k.send_failures, 0U);
-  EXPECT_EQ(loop.statistics().snapshot().ticks_degraded, 0U);
+  EXPECT_EQ(degraded_ticks, 0U);
+}
+
+// The mixed workload (set points mid-move, samples withheld) takes the costly paths
+// and still never allocates: replans searched, HOLD entered and left, joints
+// re-seeded, and each tick counted under one path class.
+TEST(LoopNoAllocation, MixedWorkloadTakesTheCostlyPathsWithoutAllocating) {
+  std::size_t allocations = 0;
+  std::uint64_t degraded_ticks = 0;
+  const auto tick = run_synthetic(loopbench::Workload::kMixed, allocations, degraded_ticks);
+  ASSERT_NE(tick, nullptr);
+  EXPECT_EQ(allocations, 0U);
+  const loopbench::SyntheticTickCounters& k = tick->counters();
+  // 25 samples withheld every 2 s from tick 500: 10 gaps in 20 s.
+  EXPECT_EQ(k.samples_withheld, 250U);
+  EXPECT_EQ(k.samples_decoded + k.samples_withheld, kSyntheticTicks);
+  EXPECT_EQ(k.samples_missing, 0U);
+  std::uint64_t classified = 0;
+  for (int cls = 0; cls < ecu::kTickPathClasses; ++cls) {
+    classified += tick->compute_by_path(static_cast<ecu::TickPathClass>(cls)).count();
+  }
+  EXPECT_EQ(classified, kSyntheticTicks);
+  EXPECT_GT(tick->compute_by_path(ecu::TickPathClass::kReplan).count(), 0U);
+  EXPECT_GT(tick->compute_by_path(ecu::TickPathClass::kTransition).count(), 0U);
+  EXPECT_GT(tick->compute_by_path(ecu::TickPathClass::kInputFault).count(), 0U);
+  EXPECT_GT(tick->node().executive().estimator_counters().reacquired, 0U);
+  EXPECT_EQ(tick->node().counters().frames_rejected, 0U);
+  EXPECT_EQ(degraded_ticks, 0U);  // withheld samples are not losses
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "cyclictest_runner.hpp"
+#include <utility>
+
 #include "loopbench_options.hpp"
 
 namespace boomrt::loopbench {
@@ -38,6 +40,21 @@ TEST(LoopbenchOptions, ValidArguments) {
   EXPECT_EQ(parse({"--help"}, o, err), ParseOutcome::kHelp);
 }
 
+TEST(LoopbenchOptions, WorkloadDefaultsToMixedAndTakesEachName) {
+  LoopbenchOptions o;
+  std::string err;
+  ASSERT_EQ(parse({"--seconds", "1"}, o, err), ParseOutcome::kRun);
+  EXPECT_EQ(o.workload, Workload::kMixed);
+  const std::pair<const char*, Workload> names[] = {{"steady", Workload::kSteady},
+                                                    {"setpoints", Workload::kSetPoints},
+                                                    {"faults", Workload::kFaults},
+                                                    {"mixed", Workload::kMixed}};
+  for (const auto& [name, w] : names) {
+    ASSERT_EQ(parse({"--seconds", "1", "--workload", name}, o, err), ParseOutcome::kRun) << name;
+    EXPECT_EQ(o.workload, w) << name;
+  }
+}
+
 TEST(LoopbenchOptions, BadArgumentsAreErrorsWithAMessage) {
   const std::vector<std::vector<const char*>> bad = {
       {},
@@ -57,6 +74,9 @@ TEST(LoopbenchOptions, BadArgumentsAreErrorsWithAMessage) {
       {"--seconds", "1", "--prepare-lead-us", "-5"},
       {"--seconds", "1", "--prepare-lead-us", "1000"},  // a whole 1 kHz period
       {"--seconds", "1", "--rate", "2000", "--prepare-lead-us", "600"},
+      {"--seconds", "1", "--workload"},
+      {"--seconds", "1", "--workload", "busy"},
+      {"--seconds", "1", "--workload", "Mixed"},
   };
   for (const auto& args : bad) {
     LoopbenchOptions o;

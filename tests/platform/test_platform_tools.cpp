@@ -63,8 +63,22 @@ TEST(LoopbenchTool, ShortRunPrintsJsonWithEveryKey) {
   EXPECT_EQ(j.at("ticks").number, 1000.0);      // 1 s at 1 kHz: the tick count is exact
   EXPECT_EQ(j.at("allocations").number, 0.0);   // the loop never allocates
   EXPECT_EQ(j.at("can_mismatches").number, 0.0);
-  EXPECT_EQ(j.at("can_samples_decoded").number, 1000.0);
+  // The default (mixed) workload withholds samples; every other one arrives.
+  EXPECT_EQ(j.at("workload").text, "mixed");
+  EXPECT_GT(j.at("can_samples_withheld").number, 0.0);
+  EXPECT_EQ(j.at("can_samples_decoded").number + j.at("can_samples_withheld").number, 1000.0);
   expect_summary(j, "compute_us");
+  // Per path class: the ticks of every class add up to the run's.
+  ASSERT_TRUE(j.has("compute_by_path_us"));
+  ASSERT_TRUE(j.has("ticks_by_path"));
+  double classified = 0;
+  for (const char* c : {"steady", "telemetry", "payload", "input_fault", "transition", "set_point", "replan"}) {
+    ASSERT_TRUE(j.at("ticks_by_path").has(c)) << c;
+    ASSERT_TRUE(j.at("compute_by_path_us").has(c)) << c;
+    classified += j.at("ticks_by_path").at(c).number;
+  }
+  EXPECT_EQ(classified, 1000.0);
+  EXPECT_GT(j.at("ticks_by_path").at("input_fault").number, 0.0);  // the withheld samples' ticks
   expect_summary(j, "wake_latency_us");
   ASSERT_TRUE(j.has("cyclictest"));
   if (j.at("cyclictest").type != Json::Type::kNull) {
