@@ -310,7 +310,7 @@ class Executive {
     const std::uint32_t reacquired_before = estimator_.counters().reacquired;
     out.estimator = estimator_.step(in.q_measured, in.fresh, dt, in.skipped_ticks, held);
     TickPaths paths = 0;
-    paths |= out.estimator.status == control::EstimatorStatus::kOk ? TickPaths{0} : tick_path::kSamplesMissing;
+    paths |= in.fresh == control::all_joints<N>() ? TickPaths{0} : tick_path::kSamplesMissing;
     paths |= estimator_.counters().reacquired != reacquired_before ? tick_path::kReacquired : TickPaths{0};
     out.estimate = estimator_.state();
     const control::JointState<S, N>& x = out.estimate;
