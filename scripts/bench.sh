@@ -3,7 +3,9 @@
 # callgrind (stable on a noisy machine). Prints a table: median wall time of 5
 # repetitions, the ratio to KDL's RNE measured in the same run, instructions per call;
 # then the ECU tick's instruction count for three input sets (executive alone, and the
-# whole EcuNode tick: frames in, one tick, frames out), which must agree within 1 %.
+# whole EcuNode tick: frames in, one tick, frames out), which must agree within 1 %;
+# then the EcuNode tick's paths (tests/bench/ecu_node_paths.hpp): the instructions of
+# one tick taking each, the worst marked, and its ratio to the steady tick.
 # usage: scripts/bench.sh [BENCHMARK_FILTER_REGEX]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,7 +13,7 @@ cd "$root"
 scripts/install-deps.sh host >&2
 [ -f build/release/CMakeCache.txt ] || cmake --preset release >/dev/null
 cmake --build --preset release --target boomrt-bench boomrt-callcount -j "$(nproc)" >/dev/null
-filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick)$}"
+filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick|boomrt_ecu_node_tick_worst|boomrt_ecu_node_tick_steady_on_copy)$}"
 json="$(mktemp)"
 trap 'rm -f "$json"' EXIT
 build/release/tests/bench/boomrt-bench --benchmark_filter="$filter" --benchmark_repetitions=5 \
@@ -24,14 +26,37 @@ calls() {
   b=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null build/release/tests/bench/boomrt-callcount "$name" 12000 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p')
   echo $(( (b - a) / 10000 ))
 }
+# Instructions of the one tick a path entry passes through measured_tick (bound at
+# start-up, LD_BIND_NOW, so no lazy symbol lookup lands in it); empty if not taken.
+path_tick() {
+  LD_BIND_NOW=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect='*measured_tick*' \
+    build/release/tests/bench/boomrt-callcount "path:$1" "$2" 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+}
+paths_table="$(mktemp)"
+trap 'rm -f "$json" "$paths_table"' EXIT
+while IFS=$'\t' read -r name what; do
+  if [ "$name" = replan ]; then
+    # Every tick of the search: the costliest one counts.
+    worst=0 occ=1
+    while n=$(path_tick "$name" "$occ") && [ -n "$n" ]; do
+      [ "$n" -gt "$worst" ] && worst=$n
+      occ=$((occ + 1))
+    done
+    printf '%s\t%s (costliest of %d ticks)\t%s\n' "$name" "$what" $((occ - 1)) "$worst" >>"$paths_table"
+  else
+    printf '%s\t%s\t%s\n' "$name" "$what" "$(path_tick "$name" 0)" >>"$paths_table"
+  fi
+done < <(build/release/tests/bench/boomrt-callcount path:list 0)
+
 declare -A ins
-for f in rnea mass_matrix forward_dynamics kdl_rnea tick_a tick_b tick_c ecu_node_a ecu_node_b ecu_node_c; do
+for f in rnea mass_matrix forward_dynamics kdl_rnea tick_a tick_b tick_c ecu_node_a ecu_node_b ecu_node_c \
+  replan_search_at_once; do
   ins[$f]=$(calls "$f")
 done
 
 python3 - "$json" "${ins[rnea]}" "${ins[mass_matrix]}" "${ins[forward_dynamics]}" "${ins[kdl_rnea]}" \
   "${ins[tick_a]}" "${ins[ecu_node_a]}" "${ins[tick_a]},${ins[tick_b]},${ins[tick_c]}" \
-  "${ins[ecu_node_a]},${ins[ecu_node_b]},${ins[ecu_node_c]}" <<'PY'
+  "${ins[ecu_node_a]},${ins[ecu_node_b]},${ins[ecu_node_c]}" "$paths_table" "${ins[replan_search_at_once]}" <<'PY'
 import json, sys
 data = json.load(open(sys.argv[1]))
 ins = dict(zip(["BM_boomrt_rnea", "BM_boomrt_mass_matrix", "BM_boomrt_forward_dynamics", "BM_kdl_rnea",
@@ -48,6 +73,29 @@ for label, counts in (("executive tick", sys.argv[8]), ("EcuNode tick", sys.argv
     spread = 100.0 * (max(c) - min(c)) / min(c)
     verdict = "within 1 %" if spread <= 1.0 else "NOT within 1 %"
     print(f"\n{label}: {' / '.join(str(x) for x in c)} instructions for three input sets ({spread:.2f} % apart, {verdict})")
+rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[10]) if l.strip()]
+counts = {r[0]: int(r[2]) for r in rows if len(r) > 2 and r[2]}
+steady = counts.get("steady")
+worst = max(counts, key=counts.get) if counts else None
+print("\n| EcuNode tick path | what selects it | instructions (callgrind) | / steady |")
+print("|---|---|---:|---:|")
+for r in rows:
+    name, what, n = r[0], r[1], (r[2] if len(r) > 2 else "")
+    mark = " **worst**" if name == worst else ""
+    ratio = f"{int(n) / steady:.2f}x" if n and steady else "n/a"
+    print(f"| {name}{mark} | {what} | {n or 'not taken'} | {ratio} |")
+if worst and steady:
+    r = counts[worst] / steady
+    print(f"\nworst tick ({worst}) / steady tick: {r:.2f}x ({'within' if r <= 2.0 else 'NOT within'} 2x)")
+print(f"a replan's whole search done at once (12 candidates x 5 joints, none found): {sys.argv[11]} instructions")
+# The worst tick runs on a fresh copy of the node each iteration (manual time):
+# compare it with the steady tick through the same harness, and with the plain one.
+med = {k.replace("/manual_time", ""): v for k, v in med.items()}
+w, sc, st = (med.get(k) for k in ("BM_boomrt_ecu_node_tick_worst", "BM_boomrt_ecu_node_tick_steady_on_copy",
+                                  "BM_boomrt_ecu_node_tick"))
+if w and sc and st:
+    print(f"timed: worst {w:.0f} ns / steady on a copy {sc:.0f} ns = {w / sc:.2f}x "
+          f"(steady in place {st:.0f} ns: {w / st:.2f}x)")
 ctx = data["context"]
 print(f"\n{ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz, {ctx.get('date')}")
 PY

@@ -93,9 +93,12 @@ void BM_boomrt_reference_replan(benchmark::State& state) {
   gen.reset(a);
   gen.command(b, 2.0);
   for (int k = 0; k < 2500; ++k) gen.step(kDt);
+  // The command and the steps its search runs over, to the step the new move takes over.
+  using Gen = control::ReferenceGenerator<double, 5>;
   for (auto _ : state) {
-    control::ReferenceGenerator<double, 5> g = gen;
+    Gen g = gen;
     benchmark::DoNotOptimize(g.command(c, 1.0));
+    for (int k = 0; k < Gen::kReplanSteps; ++k) benchmark::DoNotOptimize(g.step(kDt));
   }
 }
 BENCHMARK(BM_boomrt_reference_replan);

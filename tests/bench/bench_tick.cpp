@@ -3,12 +3,14 @@
 // saturation) on the default 5-joint boom, in RUN with a moving boom.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 
 #include "boom_bench_states.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "ecu_node_bench.hpp"
+#include "ecu_node_paths.hpp"
 
 namespace boomrt::bench {
 namespace {
@@ -55,6 +57,47 @@ void BM_boomrt_ecu_node_tick(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_boomrt_ecu_node_tick);
+
+// The costliest of the EcuNode tick's paths (boomrt-callcount's path table,
+// docs/runtime.md): one share of a replan's search, on a new set point mid-move.
+// Each iteration runs that one tick on a fresh copy of the node as it was before it;
+// the copy is outside the time (manual time: the tick's own clock readings).
+constexpr const char* kWorstPath = "replan";
+constexpr int kWorstOccurrence = 1;
+
+void run_path_tick(benchmark::State& state, const char* path, int occurrence) {
+  const PathScenario* found = find_path(path);
+  if (found == nullptr) {
+    state.SkipWithError("no such path");
+    return;
+  }
+  PathScenario s = *found;
+  if (occurrence > 0) s.occurrence = occurrence;
+  std::uint64_t tick = 0;
+  const auto before = bench_before_path(s, tick);
+  if (!before) {
+    state.SkipWithError("path not taken");
+    return;
+  }
+  auto work = std::make_unique<EcuNodePathBench>(*before);
+  for (auto _ : state) {
+    *work = *before;  // outside the manual time, which is the tick's alone
+    const auto start = std::chrono::steady_clock::now();
+    work->tick(tick);
+    const auto end = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(work->tx().frames[0]);
+    state.SetIterationTime(std::chrono::duration<double>(end - start).count());
+  }
+}
+
+void BM_boomrt_ecu_node_tick_worst(benchmark::State& state) { run_path_tick(state, kWorstPath, kWorstOccurrence); }
+BENCHMARK(BM_boomrt_ecu_node_tick_worst)->UseManualTime();
+
+// The steady path through the same harness (a fresh copy each iteration): the copy
+// leaves the node's data laid out anew in the cache, which costs the tick time; this
+// is the like-for-like reference for the worst tick's time.
+void BM_boomrt_ecu_node_tick_steady_on_copy(benchmark::State& state) { run_path_tick(state, "steady", 0); }
+BENCHMARK(BM_boomrt_ecu_node_tick_steady_on_copy)->UseManualTime();
 
 }  // namespace
 }  // namespace boomrt::bench

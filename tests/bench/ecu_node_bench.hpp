@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "boomrt/ecu/ecu_node.hpp"
+#include "default_machine.hpp"
 #include "boomrt/machine_file/executive_config.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
@@ -38,14 +39,7 @@ class EcuNodeBench {
   // executive's tick_a|b|c). Aborts on a broken machine file (a benchmark set-up).
   explicit EcuNodeBench(int set) {
     config::MachineConfig<kJoints> cfg;
-    config::ConfigError err;
-    const std::string path = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
-    truck::TruckField field = truck::TruckField::kNone;
-    if (!config::load_machine<kJoints>(path, cfg, err) || !config::build_model_from(cfg, model_, err) ||
-        truck::build_truck(cfg.truck, truck_, &field) != truck::BuildStatus::kOk) {
-      std::fprintf(stderr, "EcuNodeBench: %s %s\n", err.to_string().c_str(), truck::truck_field_key(field));
-      std::abort();
-    }
+    load_default_machine(cfg, model_, truck_, "EcuNodeBench");
     config_ = config::executive_config_from(cfg, model_, 1e-6 * static_cast<double>(kPeriodUs));
     const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(cfg.tilt);
     if (!node_.set_tilt_sensor(tilt)) std::abort();

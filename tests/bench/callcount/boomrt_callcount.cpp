@@ -2,6 +2,10 @@
 // the difference between two runs (K1, K2) divided by K2 - K1 is the cost of one
 // call, free of start-up. scripts/bench.sh does this for every function listed here.
 //   usage: boomrt-callcount NAME K
+// A path entry (path:NAME, ecu_node_paths.hpp) runs its scenario and passes the one
+// tick that takes the path through measured_tick(), K-th occurrence (0: the
+// scenario's own); scripts/bench.sh counts that function alone
+// (callgrind --toggle-collect), which is the tick's cost. "path:list" prints the names.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,8 +15,10 @@
 
 #include <cmath>
 
+#include "boomrt/control/replan_search.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "ecu_node_bench.hpp"
+#include "ecu_node_paths.hpp"
 
 #if BOOMRT_HAVE_KDL
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -131,6 +137,28 @@ void run_ecu_node_a(long k) { run_ecu_node(k, 0); }
 void run_ecu_node_b(long k) { run_ecu_node(k, 1); }
 void run_ecu_node_c(long k) { run_ecu_node(k, 2); }
 
+// The replan's whole duration search done at once, as a tick did before it was split:
+// the worst case, every candidate checked on every joint (joints 0-3 keep their
+// limits on every candidate, joint 4 runs into its upper limit too fast to stop: no
+// candidate keeps it; 60 checks, kFound never).
+void run_replan_search_at_once(long k_calls) {
+  control::ReferenceLimits<double, 5> lim;
+  lim.q_min << -0.26, 0.0, -0.235, 0.0, 0.0;
+  lim.q_max << 6.45, 1.57, 1.39, 1.2, 1.32;
+  lim.qd_max << 0.3, 0.2, 0.25, 0.3, 0.4;
+  lim.qdd_max << 0.3, 0.2, 0.3, 0.3, 0.5;
+  VecN<double, 5> q0, qd0, qdd0, target;
+  q0 << 0.5, 0.5, 0.4, 0.5, 1.30;
+  qd0 << 0.05, -0.05, 0.05, 0.05, 0.4;
+  qdd0 << 0.01, 0.01, -0.01, 0.01, 0.0;
+  target << 0.55, 0.45, 0.45, 0.55, 1.32;
+  for (long k = 0; k < k_calls; ++k) {
+    double T = 0;
+    const auto st = control::search_at_once(lim, q0, qd0, qdd0, target, 1.6 + 1e-9 * static_cast<double>(k % 7), T);
+    g_sink = g_sink + T + static_cast<double>(st);
+  }
+}
+
 struct Entry {
   const char* name;
   void (*run)(long);
@@ -146,10 +174,39 @@ const Entry kEntries[] = {
     {"ecu_node_a", run_ecu_node_a},
     {"ecu_node_b", run_ecu_node_b},
     {"ecu_node_c", run_ecu_node_c},
+    {"replan_search_at_once", run_replan_search_at_once},
 #if BOOMRT_HAVE_KDL
     {"kdl_rnea", run_kdl_rnea},
 #endif
 };
+
+// The one tick a path entry counts (frames in, step, frames out). noinline: callgrind
+// toggles its collection on this function's entry and exit.
+__attribute__((noinline)) void measured_tick(EcuNodePathBench& bench, std::uint64_t k) {
+  bench.tick(k);
+  g_sink = g_sink + static_cast<double>(bench.tx().count);
+}
+
+int run_path_entry(const char* name, long occurrence) {
+  if (std::strcmp(name, "list") == 0) {
+    for (const PathScenario& s : path_scenarios()) std::printf("%s\t%s\n", s.name, s.what);
+    return 0;
+  }
+  const PathScenario* found = find_path(name);
+  if (found == nullptr) {
+    std::fprintf(stderr, "boomrt-callcount: unknown path '%s'\n", name);
+    return 2;
+  }
+  PathScenario s = *found;
+  if (occurrence > 0) s.occurrence = static_cast<int>(occurrence);
+  const long tick = run_path(s, measured_tick, true);
+  if (tick < 0) {
+    std::fprintf(stderr, "boomrt-callcount: path '%s' not taken\n", name);
+    return 3;
+  }
+  std::printf("path %s: tick %ld\n", name, tick);
+  return 0;
+}
 
 }  // namespace
 
@@ -166,6 +223,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "boomrt-callcount: K must be a non-negative integer, got '%s'\n", argv[2]);
     return 2;
   }
+  if (std::strncmp(argv[1], "path:", 5) == 0) return run_path_entry(argv[1] + 5, k);
   boom_bench();  // set-up outside the counted difference
   for (const Entry& e : kEntries) {
     if (std::strcmp(e.name, argv[1]) == 0) {

@@ -1,0 +1,191 @@
+#pragma once
+// The EcuNode driven through each of its tick's paths, for boomrt-callcount's path_*
+// entries and BM_boomrt_ecu_node_tick_worst: the default 5-joint boom on a perfect
+// plant (the joint positions fed back are the last tick's reference, the efforts
+// its command), with a schedule of set points and input faults. Each path is one
+// Scenario: what the operator and the sensors send on tick k, and which tick of the
+// run takes the path (found by a first, unmeasured run: the runs are deterministic).
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "boomrt/ecu/ecu_node.hpp"
+#include "default_machine.hpp"
+#include "boomrt/machine_file/executive_config.hpp"
+#include "boomrt/machine_file/machine_config.hpp"
+#include "boomrt/machine_file/tilt_sensor_config.hpp"
+#include "boomrt/truck/build_truck.hpp"
+
+namespace boomrt::bench {
+
+// What the bus carries on one tick.
+struct PathTickInput {
+  bool positions = true;   // the joint-position sample (false: a missing sample)
+  double position_jump_rad_or_m = 0;  // added to every joint's position (a sensor fault)
+  bool efforts = false;    // a joint-effort sample (the payload estimator's input)
+  bool tilt = true;        // the tilt sensor's SSI2, if due (every 10 ticks)
+  bool set_point = false;  // a new set point (new sequence) to `target` in `move_time_s`
+  std::array<double, 5> target{};
+  double move_time_s = 0;
+};
+
+class EcuNodePathBench {
+ public:
+  static constexpr int kJoints = 5;
+  using Node = ecu::EcuNode<double, kJoints>;
+  using Set = can::MessageSet<double, kJoints>;
+  static constexpr std::uint64_t kPeriodUs = 1000;
+  static constexpr std::uint64_t kTiltEveryTicks = can::kSsi2Period_us / kPeriodUs;
+  static constexpr std::size_t kMaxFrames = Set::Positions::kSpec.frames + Set::Efforts::kSpec.frames +
+                                            Set::SetPoint::kSpec.frames + 1;
+
+  // hold_until_weighed false: RUN tracks at once (the weighing hold is its own path).
+  explicit EcuNodePathBench(bool hold_until_weighed) {
+    config::MachineConfig<kJoints> cfg;
+    load_default_machine(cfg, model_, truck_, "EcuNodePathBench");
+    config_ = config::executive_config_from(cfg, model_, 1e-6 * static_cast<double>(kPeriodUs));
+    config_.payload.hold_until_weighed = hold_until_weighed;
+    const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(cfg.tilt);
+    if (!node_.set_tilt_sensor(tilt)) std::abort();
+    if (node_.configure(model_, truck_, config_, addressing_, 0) != ecu::ExecutiveConfigError::kOk) std::abort();
+    can::SlopeSensor2 attitude;
+    attitude.roll_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
+    attitude.pitch_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
+    if (can::encode_ssi2(attitude, tilt.receiver.source_address, can::kSsi2DefaultPriority, tilt_frame_) !=
+        can::EncodeStatus::kOk) {
+      std::abort();
+    }
+    for (int i = 0; i < kJoints; ++i) pose_[static_cast<std::size_t>(i)] = kStartPose[i];
+  }
+
+  // The frames of tick k: encoded here, outside what a measurement counts.
+  void prepare(std::uint64_t k, const PathTickInput& in) {
+    count_ = 0;
+    if (in.positions) {
+      can::JointPositions<double, kJoints> p;
+      p.position_rad_or_m = pose_;
+      for (double& x : p.position_rad_or_m) x += in.position_jump_rad_or_m;
+      std::array<can::Frame, Set::Positions::kSpec.frames> f{};
+      if (can::encode_all<Set::Positions>(p, positions_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      positions_counter_ = can::next_alive_counter(positions_counter_);
+      for (const can::Frame& x : f) frames_[count_++] = x;
+    }
+    if (in.efforts) {
+      can::JointEfforts<double, kJoints> e;
+      for (int i = 0; i < kJoints; ++i) e.effort_Nm_or_N[static_cast<std::size_t>(i)] = node_.output().command.effort[i];
+      std::array<can::Frame, Set::Efforts::kSpec.frames> f{};
+      if (can::encode_all<Set::Efforts>(e, efforts_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      efforts_counter_ = can::next_alive_counter(efforts_counter_);
+      for (const can::Frame& x : f) frames_[count_++] = x;
+    }
+    if (in.set_point) {
+      can::SetPoint<double, kJoints> sp;
+      sp.position_rad_or_m = in.target;
+      sp.move_time_s = in.move_time_s;
+      sp.sequence = ++sequence_;
+      std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
+      if (can::encode_all<Set::SetPoint>(sp, set_point_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      set_point_counter_ = can::next_alive_counter(set_point_counter_);
+      for (const can::Frame& x : f) frames_[count_++] = x;
+    }
+    if (in.tilt && k % kTiltEveryTicks == 0) frames_[count_++] = tilt_frame_;
+  }
+
+  // Tick k: the prepared frames in, one step, frames out; then the perfect plant
+  // follows the reference.
+  void tick(std::uint64_t k) {
+    const std::uint64_t now_us = (k + 1) * kPeriodUs;
+    for (std::size_t i = 0; i < count_; ++i) node_.receive(frames_[i], now_us);
+    node_.step(now_us, 0, tx_);
+  }
+  void follow_reference() {
+    if (node_.output().fault.state != control::SystemState::kRun) return;
+    for (int i = 0; i < kJoints; ++i) pose_[static_cast<std::size_t>(i)] = node_.output().reference.q[i];
+  }
+
+  const Node& node() const { return node_; }
+  const Node::TxFrames& tx() const { return tx_; }
+
+  static constexpr double kStartPose[kJoints] = {0.0, 0.26, 0.0, 0.0, 0.0};
+
+ private:
+  Model<double, kJoints> model_{};
+  truck::TruckModel<double> truck_{};
+  ecu::ExecutiveConfig<double, kJoints> config_{};
+  can::CanAddressing addressing_{};
+  Node node_{};
+  Node::TxFrames tx_{};
+  std::array<can::Frame, kMaxFrames> frames_{};
+  std::size_t count_ = 0;
+  std::array<double, kJoints> pose_{};
+  std::uint8_t positions_counter_ = 0;
+  std::uint8_t efforts_counter_ = 0;
+  std::uint8_t set_point_counter_ = 0;
+  std::uint8_t sequence_ = 0;
+  can::Frame tilt_frame_{};
+};
+
+// One path: the schedule, the machine's weighing setting, and the tick that takes the
+// path (the occurrence-th tick after which `taken` holds).
+struct PathScenario {
+  const char* name;
+  const char* what;  // what selects the path
+  bool hold_until_weighed;
+  std::function<PathTickInput(std::uint64_t k)> schedule;
+  std::function<bool(const EcuNodePathBench::Node&)> taken;
+  int occurrence;
+  std::uint64_t ticks;  // the run's length
+};
+
+// Runs a scenario: the ticks before the chosen one through `plain`, the chosen one
+// through `measured` (for callgrind's --toggle-collect), the rest through `plain`.
+// Returns the chosen tick, or -1 when the path was never taken.
+inline long run_path(const PathScenario& s, void (*measured)(EcuNodePathBench&, std::uint64_t), bool stop_after) {
+  long chosen = -1;
+  {
+    EcuNodePathBench probe(s.hold_until_weighed);
+    int seen = 0;
+    for (std::uint64_t k = 0; k < s.ticks && chosen < 0; ++k) {
+      probe.prepare(k, s.schedule(k));
+      probe.tick(k);
+      probe.follow_reference();
+      if (s.taken(probe.node()) && ++seen == s.occurrence) chosen = static_cast<long>(k);
+    }
+  }
+  if (chosen < 0 || measured == nullptr) return chosen;
+  EcuNodePathBench bench(s.hold_until_weighed);
+  for (std::uint64_t k = 0; k < s.ticks; ++k) {
+    bench.prepare(k, s.schedule(k));
+    if (static_cast<long>(k) == chosen) {
+      measured(bench, k);
+      if (stop_after) break;
+    } else {
+      bench.tick(k);
+    }
+    bench.follow_reference();
+  }
+  return chosen;
+}
+
+// A bench that has run the scenario up to the tick that takes the path, with that
+// tick's frames prepared: tick(chosen) runs it (on a copy, as often as wanted: the
+// copies share the original's boom and truck models). nullptr if never taken.
+inline std::unique_ptr<EcuNodePathBench> bench_before_path(const PathScenario& s, std::uint64_t& chosen) {
+  const long at = run_path(s, nullptr, true);
+  if (at < 0) return nullptr;
+  chosen = static_cast<std::uint64_t>(at);
+  auto bench = std::make_unique<EcuNodePathBench>(s.hold_until_weighed);
+  for (std::uint64_t k = 0; k < chosen; ++k) {
+    bench->prepare(k, s.schedule(k));
+    bench->tick(k);
+    bench->follow_reference();
+  }
+  bench->prepare(chosen, s.schedule(chosen));
+  return bench;
+}
+
+}  // namespace boomrt::bench
