@@ -27,10 +27,10 @@ calls() {
   echo $(( (b - a) / 10000 ))
 }
 # Instructions of the one tick a path entry passes through measured_tick (bound at
-# start-up, LD_BIND_NOW, so no lazy symbol lookup lands in it); empty if not taken.
+# start-up, LD_BIND_NOW, so no lazy symbol lookup lands in it); 0 if not taken.
 path_tick() {
   LD_BIND_NOW=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect='*measured_tick*' \
-    build/release/tests/bench/boomrt-callcount "path:$1" "$2" 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
+    build/release/tests/bench/boomrt-callcount "path:$1" "$2" </dev/null 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
 paths_table="$(mktemp)"
 trap 'rm -f "$json" "$paths_table"' EXIT
@@ -38,7 +38,7 @@ while IFS=$'\t' read -r name what; do
   if [ "$name" = replan ]; then
     # Every tick of the search: the costliest one counts.
     worst=0 occ=1
-    while n=$(path_tick "$name" "$occ") && [ -n "$n" ]; do
+    while n=$(path_tick "$name" "$occ") && [ "${n:-0}" -gt 0 ]; do
       [ "$n" -gt "$worst" ] && worst=$n
       occ=$((occ + 1))
     done
@@ -74,7 +74,7 @@ for label, counts in (("executive tick", sys.argv[8]), ("EcuNode tick", sys.argv
     verdict = "within 1 %" if spread <= 1.0 else "NOT within 1 %"
     print(f"\n{label}: {' / '.join(str(x) for x in c)} instructions for three input sets ({spread:.2f} % apart, {verdict})")
 rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[10]) if l.strip()]
-counts = {r[0]: int(r[2]) for r in rows if len(r) > 2 and r[2]}
+counts = {r[0]: int(r[2]) for r in rows if len(r) > 2 and r[2] and int(r[2]) > 0}
 steady = counts.get("steady")
 worst = max(counts, key=counts.get) if counts else None
 print("\n| EcuNode tick path | what selects it | instructions (callgrind) | / steady |")
@@ -83,7 +83,8 @@ for r in rows:
     name, what, n = r[0], r[1], (r[2] if len(r) > 2 else "")
     mark = " **worst**" if name == worst else ""
     ratio = f"{int(n) / steady:.2f}x" if n and steady else "n/a"
-    print(f"| {name}{mark} | {what} | {n or 'not taken'} | {ratio} |")
+    n = n if n and int(n) > 0 else ""
+    print(f"| {name}{mark} | {what} | {n or 'not taken'} | {ratio if n else 'n/a'} |")
 if worst and steady:
     r = counts[worst] / steady
     print(f"\nworst tick ({worst}) / steady tick: {r:.2f}x ({'within' if r <= 2.0 else 'NOT within'} 2x)")

@@ -87,7 +87,7 @@ inline const std::vector<PathScenario>& path_scenarios() {
        [](const Node& n) { return (n.paths() & kWeighingHold) != 0U && no_status(n); }, 150, 400},
       {"payload_update", "a fresh joint-effort sample: the payload estimator's update", false, efforts,
        [](const Node& n) { return n.paths() == kPayloadUpdate; }, 5, 400},
-      {"run_entry", "INIT -> RUN: the ride model seeded by quasi-static solves", false, at_rest,
+      {"run_entry", "INIT -> RUN: the ride model seeded (one quasi-static solve)", false, at_rest,
        [](const Node& n) { return entered(n, SystemState::kInit, SystemState::kRun); }, 1, 400},
       {"set_point_at_rest", "a new set point at rest: planned at once (closed form)", false, moves,
        [](const Node& n) { return (n.paths() & kSetPointAtRest) != 0U; }, 1, 400},

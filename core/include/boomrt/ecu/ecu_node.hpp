@@ -21,7 +21,8 @@
 // tick at or after its time, the next is due one period later (no burst after a gap).
 // Every change of state also goes into a fixed-size TransitionLog (time, tick, from,
 // to, cause), which a lost status frame cannot take away.
-// No heap; the per-tick work is fixed apart from the rate-divided telemetry.
+// No heap; the per-tick work is fixed apart from the paths paths() reports (the
+// telemetry slots, set points, state changes: docs/runtime.md maps them and their cost).
 #include <array>
 #include <cmath>
 #include <cstddef>
