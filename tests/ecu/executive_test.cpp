@@ -207,6 +207,44 @@ TEST(Executive, AMoveInterruptedByAHoldResumesToItsSetPoint) {
   EXPECT_LT((rig.plant.q - target).cwiseAbs().maxCoeff(), 0.002);
 }
 
+// A set point mid-move is searched over kReplanSteps ticks (the path bit on each),
+// counted as accepted on the tick it takes over, and the move then goes to it. A HOLD
+// while it is searched resumes it, not the move it was to replace.
+TEST(Executive, ASetPointMidMoveIsSearchedOverItsTicksThenCountedAndFollowed) {
+  using Gen = control::ReferenceGenerator<double, 5>;
+  Rig rig;
+  rig.plant.q = pose(0.785398, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  rig.command(pose(0.785398, 0.261799, 0.523599, 0, 0), 1.5);
+  rig.tick();
+  EXPECT_EQ(rig.out.paths & ecu::tick_path::kSetPointAtRest, ecu::tick_path::kSetPointAtRest);
+  for (int k = 0; k < 500; ++k) rig.tick();
+  const std::uint32_t accepted = rig.out.counters.set_points_accepted;
+  const VecN<double, 5> second = pose(0.6, 0.3, 0.2, 0, 0);
+  rig.command(second, 1.0);
+  int searching = 0;
+  for (int k = 0; k < Gen::kReplanSteps; ++k) {
+    rig.tick();
+    searching += (rig.out.paths & ecu::tick_path::kReplanSearch) != 0U ? 1 : 0;
+    EXPECT_EQ(rig.out.counters.set_points_accepted, accepted + (k + 1 == Gen::kReplanSteps ? 1U : 0U)) << k;
+  }
+  EXPECT_EQ(searching, Gen::kReplanSteps);
+  rig.tick();
+  EXPECT_EQ(rig.out.paths & ecu::tick_path::kReplanSearch, 0U);
+  EXPECT_GE(rig.settle(second, 4.0), 0.0);
+
+  // A third set point, and the sensors lost while it is searched.
+  const VecN<double, 5> third = pose(0.7, 0.3, 0.4, 0, 0);
+  rig.command(pose(0.785398, 0.261799, 0.523599, 0, 0), 1.5);
+  for (int k = 0; k < 500; ++k) rig.tick();
+  rig.command(third, 1.0);
+  rig.tick();
+  while (rig.out.fault.state == control::SystemState::kRun) rig.tick(false);
+  ASSERT_EQ(rig.out.fault.state, control::SystemState::kHold);
+  rig.run_until_running();
+  EXPECT_GE(rig.settle(third, 5.0), 0.0) << "upper boom at " << rig.plant.q[2];
+}
+
 // A joint that cannot follow (its actuator stuck: the plant ignores its effort) is
 // noticed: HOLD once it is off its reference beyond the bound for the configured time,
 // then a latched FAULT with cause kTrackingLost -- never RUN with the boom astray.
