@@ -19,6 +19,22 @@ target_link_libraries(boomrt_test_support PUBLIC Eigen3::Eigen boomrt::allocatio
 target_compile_definitions(boomrt_test_support PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 boomrt_strict(boomrt_test_support)
 
+# boomrt_require_debian_python(IMPORT "module, ..." PACKAGES "python3-x ..." FOR "what needs it"):
+# sets BOOMRT_DEBIAN_PYTHON3 to Debian's own python3 (the references are Debian
+# packages) and fails configuring, naming the packages, when it cannot import them.
+function(boomrt_require_debian_python)
+  cmake_parse_arguments(ARG "" "IMPORT;PACKAGES;FOR" "" ${ARGN})
+  find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(BOOMRT_DEBIAN_PYTHON3)
+    execute_process(COMMAND ${BOOMRT_DEBIAN_PYTHON3} -c "import ${ARG_IMPORT}" RESULT_VARIABLE missing
+                    OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(NOT BOOMRT_DEBIAN_PYTHON3 OR missing)
+    message(FATAL_ERROR "/usr/bin/python3 cannot import ${ARG_IMPORT}: ${ARG_FOR} needs it "
+                        "(Debian ${ARG_PACKAGES}; scripts/install-deps.sh can)")
+  endif()
+endfunction()
+
 # boomrt_add_gtest(NAME SOURCES ... [LIBS ...] [LABELS ...])
 function(boomrt_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})

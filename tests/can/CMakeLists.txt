@@ -31,15 +31,7 @@ if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
     string(APPEND run_target "'${arg}' ")
   endforeach()
 endif()
-find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(BOOMRT_DEBIAN_PYTHON3)
-  execute_process(COMMAND ${BOOMRT_DEBIAN_PYTHON3} -c "import canmatrix.formats" RESULT_VARIABLE canmatrix_missing
-                  OUTPUT_QUIET ERROR_QUIET)
-endif()
-if(NOT BOOMRT_DEBIAN_PYTHON3 OR canmatrix_missing)
-  message(FATAL_ERROR "canmatrix not found for /usr/bin/python3: the DBC cross-check needs it "
-                      "(Debian python3-canmatrix; scripts/install-deps.sh can)")
-endif()
+boomrt_require_debian_python(IMPORT "canmatrix.formats" PACKAGES "python3-canmatrix" FOR "the DBC cross-check")
 set(dump ${CMAKE_CURRENT_BINARY_DIR}/codec_frames.txt)
 add_test(NAME can_dbc_canmatrix_crosscheck
   COMMAND sh -c "${run_target}'$<TARGET_FILE:can_dump_frames>' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}' 300 && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/canmatrix_check.py' '${CMAKE_CURRENT_SOURCE_DIR}/../../config/boomrt.dbc' '${dump}'")

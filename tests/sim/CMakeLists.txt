@@ -60,15 +60,8 @@ endif()
 # positions and commands checked against run.csv (tests/sim/candump_check.py).
 # Both references are required (Debian python3-can, python3-canmatrix: scripts/deps/can.txt).
 if(TARGET boomrt)
-  find_program(BOOMRT_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
-  if(BOOMRT_DEBIAN_PYTHON3)
-    execute_process(COMMAND ${BOOMRT_DEBIAN_PYTHON3} -c "import can, canmatrix.formats" RESULT_VARIABLE pycan_missing
-                    OUTPUT_QUIET ERROR_QUIET)
-  endif()
-  if(NOT BOOMRT_DEBIAN_PYTHON3 OR pycan_missing)
-    message(FATAL_ERROR "python-can or canmatrix not found for /usr/bin/python3: the bus capture test needs both "
-                        "(Debian python3-can python3-canmatrix; scripts/install-deps.sh can)")
-  endif()
+  boomrt_require_debian_python(IMPORT "can, canmatrix.formats" PACKAGES "python3-can python3-canmatrix"
+                               FOR "the bus capture test")
   set(capture_dir ${CMAKE_CURRENT_BINARY_DIR}/candump_capture)
   add_test(NAME sim_candump_capture_decodes_as_run_csv
     COMMAND sh -c "rm -rf '${capture_dir}' && ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario paper-sim1 --duration 1 --no-plots --out '${capture_dir}' --candump '${capture_dir}/bus.log' >/dev/null && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/candump_check.py' '${PROJECT_SOURCE_DIR}/config/boomrt.dbc' '${capture_dir}/bus.log' '${capture_dir}/run.csv'")
