@@ -14,3 +14,4 @@ add_test(NAME core_archive_has_no_heap_exception_or_rtti_symbols
 set_tests_properties(core_archive_has_no_heap_exception_or_rtti_symbols PROPERTIES LABELS unit)
 boomrt_add_gtest(boomrt_sincos_test SOURCES sincos_test.cpp)
 boomrt_add_gtest(boomrt_atan2_fixed_cost_test SOURCES atan2_fixed_cost_test.cpp)
+boomrt_add_gtest(boomrt_tip_kinematics_test SOURCES tip_kinematics_test.cpp LIBS ${core_libs})
