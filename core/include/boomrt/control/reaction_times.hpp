@@ -2,7 +2,7 @@
 // The fault state machine's and the joint estimator's thresholds as a user states
 // them: in seconds. Both machines count ticks; converting here, when the executive is
 // configured for its period, keeps every reaction time the same at any loop rate
-// (docs/control.md, "Reaction times"). The defaults are the tick defaults of
+// (docs/config.md, [control.fault]; docs/control.md, the fault table). The defaults are the tick defaults of
 // FaultConfig and EstimatorConfig at 1 kHz.
 #include <cmath>
 #include <cstdint>
