@@ -62,7 +62,7 @@ host_cli="${BOOMRT_HOST_CLI:-build/release/cli/boomrt}"  # stage 10 builds it
 host_check="host CLI not built, not compared"
 if [ -x "$host_cli" ]; then
   target_tau="$(sed -n 's/.*tau (double) \[N m, N\]: //p' "$log" | tail -n 1)"
-  host_json="$("$host_cli" dynamics --config config/f450_boom.toml --q 0.3,0.26,0.5,0.6,0.4 \
+  host_json="$("$host_cli" dynamics --config config/f450_boom.toml --q 0.3,0.26,0.5,0.6,-0.4 \
                --qd 0.1,-0.2,0.15,0.05,0.3 --qdd 0.5,-0.4,0.3,0.2,-0.6 --json)" ||
     fail "host CLI: boomrt dynamics failed"
   python3 - "$target_tau" "$host_json" <<'PY' || fail "target joint forces differ from the host's"

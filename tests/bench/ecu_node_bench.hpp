@@ -44,7 +44,7 @@ class EcuNodeBench {
     const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(cfg.tilt);
     if (!node_.set_tilt_sensor(tilt)) std::abort();
     if (node_.configure(model_, truck_, config_, addressing_, 0) != ecu::ExecutiveConfigError::kOk) std::abort();
-    const double offset[3][kJoints] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
+    const double offset[3][kJoints] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, -0.5}, {4.5, 1.2, 1.0, 0.4, -1.0}};
     const double amp[3] = {0.01, 0.1, 0.3};
     const double freq[3] = {0.2, 1.0, 2.5};
     const double slope[3] = {0.0, 0.05, -0.08};

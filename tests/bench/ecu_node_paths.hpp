@@ -25,11 +25,11 @@ inline PathTickInput moves(std::uint64_t k) {
   PathTickInput in;
   if (k == kSetPointTick) {
     in.set_point = true;
-    in.target = {0.5, 0.4, 0.2, 0.3, 0.2};
+    in.target = {0.5, 0.4, 0.2, 0.3, -0.2};
     in.move_time_s = 3.0;
   } else if (k == kReplanTick) {
     in.set_point = true;
-    in.target = {0.1, 0.3, 0.3, 0.1, 0.4};
+    in.target = {0.1, 0.3, 0.3, 0.1, -0.4};
     in.move_time_s = 2.0;
   }
   return in;

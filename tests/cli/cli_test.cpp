@@ -44,14 +44,14 @@ void expect_same_double(double json, double library) {
 
 TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
   const CliResult r = run_cli("dynamics --config '" + kConfig +
-                              "' --q -0.2,0.5,0.3,0.6,0.4 --qd 0.1,-0.2,0.3,0.05,0.2 --qdd=0.5,-0.5,0.2,0.1,-0.3 --json");
+                              "' --q -0.2,0.5,0.3,0.6,-0.4 --qd 0.1,-0.2,0.3,0.05,0.2 --qdd=0.5,-0.5,0.2,0.1,-0.3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "exactly one JSON object on one line";
   EXPECT_EQ(r.out.front(), '{');
   const Model<double, 5> m = load<5>(kConfig);
   Data<double, 5> data;
   VecN<double, 5> q, qd, qdd;
-  q << -0.2, 0.5, 0.3, 0.6, 0.4;
+  q << -0.2, 0.5, 0.3, 0.6, -0.4;
   qd << 0.1, -0.2, 0.3, 0.05, 0.2;
   qdd << 0.5, -0.5, 0.2, 0.1, -0.3;
   const VecN<double, 5> tau = rnea(m, data, q, qd, qdd);
@@ -79,8 +79,8 @@ TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
 }
 
 TEST(Cli, NegativeValuesWorkInBothSpellings) {
-  const CliResult a = run_cli("dynamics --config '" + kConfig + "' --q -0.2,0.5,0.3,0.6,0.4 --json");
-  const CliResult b = run_cli("dynamics --config '" + kConfig + "' --q=-0.2,0.5,0.3,0.6,0.4 --json");
+  const CliResult a = run_cli("dynamics --config '" + kConfig + "' --q -0.2,0.5,0.3,0.6,-0.4 --json");
+  const CliResult b = run_cli("dynamics --config '" + kConfig + "' --q=-0.2,0.5,0.3,0.6,-0.4 --json");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(a.out, b.out);

@@ -62,7 +62,7 @@ Loads loads(const std::string& args) {
 }
 
 TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
-  const Loads l = loads("--q 0.7,0.5,0.3,0.6,0.2");
+  const Loads l = loads("--q 0.7,0.5,0.3,0.6,-0.2");
   for (const char* key : {"wheel_loads", "lifted", "cg_wrench", "stability", "min_load_ratio", "cop_margin_m",
                           "force_angle", "critical_edge", "tip_over"}) {
     EXPECT_NE(l.json.find(std::string("\"") + key + "\""), std::string::npos) << key;
@@ -74,7 +74,7 @@ TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
 }
 
 TEST(LoadsCli, BoomForwardGivesSymmetricLoads) {
-  const Loads l = loads("--q 0,0.5,0.3,0.6,0.2");
+  const Loads l = loads("--q 0,0.5,0.3,0.6,-0.2");
   EXPECT_NEAR(l.fl, l.fr, 1e-9 * l.fl);
   EXPECT_NEAR(l.rl, l.rr, 1e-9 * l.rl);
 }

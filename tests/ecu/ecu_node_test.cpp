@@ -184,7 +184,7 @@ TEST(EcuNode, ReachesASetPointSentAsAFrameWithTheShippedGains) {
   Rig rig;
   rig.plant.q = pose(0, 0.261799, 0, 0, 0);  // the paper's Simulation 1
   rig.run_until_running();
-  const VecN<double, 5> target = pose(1.0472, 0.261799, 0.3, 0.5, 0.4);
+  const VecN<double, 5> target = pose(1.0472, 0.261799, 0.3, 0.5, -0.4);
   double worst_overshoot_m = 0;
   VecN<double, 5> lo = VecN<double, 5>::Constant(1e9), hi = VecN<double, 5>::Constant(-1e9);
   for (int k = 0; k < 10000; ++k) {
@@ -264,7 +264,7 @@ TEST(EcuNode, StartUpWithoutSensorsNeverActuatesAndFaultsAfterTheConfiguredTimeo
 
 TEST(EcuNode, SensorSilenceHoldsThenFaultsInTheConfiguredTicks) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   for (int k = 0; k < 100; ++k) rig.tick();
   const control::FaultConfig& fc = rig.ecfg.fault;
@@ -286,7 +286,7 @@ TEST(EcuNode, SensorSilenceHoldsThenFaultsInTheConfiguredTicks) {
 
 TEST(EcuNode, AHoldThatTheBusNeverCarriedIsKeptInTheTransitionLog) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   for (int k = 0; k < 100; ++k) rig.tick();
   const control::FaultConfig& fc = rig.ecfg.fault;
@@ -379,7 +379,7 @@ TEST(EcuNode, CorruptAndFrozenFramesAreRejectedCountedAndNeverUsed) {
 
 TEST(EcuNode, ResetRequestInASetPointClearsAFaultOnlyWithFreshData) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   rig.sensors = false;
   rig.ticks_while(control::SystemState::kRun, 10000);
@@ -423,7 +423,7 @@ TEST(EcuNode, PaperFourJointBoomSettlesWithItsFileDefaults) {
   rig.plant.q = start;
   rig.run_until_running();
   VecN<double, 4> target;
-  target << 0.785398, 0.261799, 0.523599, 0.3;
+  target << 0.785398, 0.261799, 0.523599, -0.3;
   VecN<double, 4> lo = VecN<double, 4>::Constant(1e9), hi = VecN<double, 4>::Constant(-1e9);
   for (int k = 0; k < 10000; ++k) {
     if (k % 100 == 0) rig.send_set_point(target, 3.0, 1);
@@ -445,7 +445,7 @@ TEST(EcuNode, TwentyThousandClosedLoopTicksAllocateNothing) {
   {
     AllocationScope scope;
     for (int k = 0; k < 20000; ++k) {
-      if (k % 100 == 0) rig.send_set_point(pose(0.5, 0.4, 0.2, 0.3, 0.2), 3.0, static_cast<std::uint8_t>(k / 5000));
+      if (k % 100 == 0) rig.send_set_point(pose(0.5, 0.4, 0.2, 0.3, -0.2), 3.0, static_cast<std::uint8_t>(k / 5000));
       rig.tick();
     }
     allocations = scope.allocations();
@@ -472,7 +472,7 @@ double held_pose_error_on_a_roll(double roll_rad, bool tilt_sensor) {
   rig.plant.base.gravity_mps2 = gravity_in_frame0(rig.boom.gravity_mps2, roll_rad, 0.0, rig.boom.mount_yaw_rad);
   rig.tilt_roll_rad = roll_rad;
   // Turntable over the side, booms out: gravity along the roll loads every joint.
-  const VecN<double, 5> held = pose(1.5708, 0.5, 0.3, 0.6, 0.3);
+  const VecN<double, 5> held = pose(1.5708, 0.5, 0.3, 0.6, -0.3);
   rig.plant.q = held;
   rig.run_until_running();
   for (int k = 0; k < 4000; ++k) {
@@ -575,7 +575,7 @@ class TiltFault : public ::testing::TestWithParam<TiltBreak> {};
 // accepted frame covers it: a step a real chassis could have made; RUN again then.
 TEST_P(TiltFault, HoldsWithinTheConfiguredTimeThenFaultsWithTheAttitudeAsCause) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   while (rig.now_us != rig.next_tilt_us) rig.tick();
   rig.tick();  // the last good frame
@@ -634,7 +634,7 @@ INSTANTIATE_TEST_SUITE_P(EcuNodeTilt, TiltFault,
 
 TEST(EcuNodeTilt, TwoBadFramesDoNotHoldAndTheSensorsReturnResumesRun) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   // Two frames with a degraded figure of merit: 20 invalid ticks, fewer than hold_after.
   while (rig.now_us != rig.next_tilt_us) rig.tick();

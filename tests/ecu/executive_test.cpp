@@ -150,7 +150,7 @@ TEST(Executive, PlainPdLeavesTheGravityErrorThatGOverKpPredicts) {
 
 TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, 0.1);
+  rig.plant.q = pose(0.3, 0.4, 0.2, 0.1, -0.1);
   rig.run_until_running();
   const control::FaultConfig& fc = rig.ecfg.fault;
   int ticks = 0;
@@ -405,7 +405,7 @@ TEST(Executive, AMeasuredAttitudeIsCompensatedAsItIsWithoutAddingTheModelsLean) 
   rig.in.attitude_measured = true;
   rig.in.chassis_roll_rad = roll;
   rig.in.chassis_pitch_rad = pitch;
-  rig.plant.q = pose(1.5708, 0.5, 0.3, 0.6, 0.3);  // over the side: the model leans
+  rig.plant.q = pose(1.5708, 0.5, 0.3, 0.6, -0.3);  // over the side: the model leans
   rig.run_until_running();
   const VecN<double, 5> start = rig.plant.q;
   for (int k = 0; k < 3000; ++k) rig.tick();
@@ -444,7 +444,7 @@ TEST(Executive, HundredThousandTicksAllocateNothing) {
   Rig rig;
   rig.plant.q = pose(0, 0.261799, 0, 0, 0);
   rig.run_until_running();
-  rig.command(pose(1.0472, 0.4, 0.2, 0.3, 0.1), 5.0);
+  rig.command(pose(1.0472, 0.4, 0.2, 0.3, -0.1), 5.0);
   AllocationScope scope;
   for (int k = 0; k < 100000; ++k) {
     rig.in.now_us = rig.now_us;
@@ -491,8 +491,8 @@ struct PayloadRig : Rig {
 };
 
 TEST(Executive, WeighsTheBoomOnItsValvesBeforeItMovesThenCompensatesTheTrueLoad) {
-  const VecN<double, 5> start = pose(0.0, 0.6, 0.2, 0.6, 0.0);
-  const VecN<double, 5> target = pose(0.5, 0.6, 0.2, 0.6, 0.0);
+  const VecN<double, 5> start = pose(0.0, 0.6, 0.2, 0.6, -1.3264502315156903);  // the bucket on its lower stop
+  const VecN<double, 5> target = pose(0.5, 0.6, 0.2, 0.6, -1.3264502315156903);
   double sag_on = 0;
   double sag_off = 0;
   for (const bool estimate : {true, false}) {
@@ -560,7 +560,7 @@ TEST(Executive, OverloadRefusesMarginReducingSetPointsAndLetsTheLoadIn) {
 // compensation is tens of kN m.
 TEST(Executive, HoldAndFaultSendModeHoldWithZeroEfforts) {
   Rig rig;
-  rig.plant.q = pose(0.3, 0.5, 0.3, 0.2, 0.1);
+  rig.plant.q = pose(0.3, 0.5, 0.3, 0.2, -0.1);
   rig.run_until_running();
   ASSERT_GT(rig.out.command.effort.cwiseAbs().maxCoeff(), 1e4) << "tracking holds the boom up by effort";
   int hold_ticks = 0;

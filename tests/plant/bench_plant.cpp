@@ -16,8 +16,8 @@ void run(benchmark::State& state, const sim::PlantConfig& config, can::CommandMo
     state.SkipWithError("configure failed");
     return;
   }
-  const Q5 q0 = pose(0, 30, 10, 0.3, 20);
-  const Q5 target = pose(60, 45, 25, 0.6, 35);
+  const Q5 q0 = pose(0, 30, 10, 0.3, -20);
+  const Q5 target = pose(60, 45, 25, 0.6, -35);
   plant.reset(q0);
   Data<double, 5> data;
   const Q5 g_ff = gravity_torques(boom, data, target);

@@ -84,7 +84,7 @@ struct SwingController {
   }
 };
 
-inline Q5 swing_start() { return pose(0, 30, 10, 0.3, 20); }
-inline Q5 swing_target() { return pose(60, 45, 25, 0.5, 35); }
+inline Q5 swing_start() { return pose(0, 30, 10, 0.3, -20); }
+inline Q5 swing_target() { return pose(60, 45, 25, 0.5, -35); }
 
 }  // namespace boomrt::test

@@ -151,7 +151,7 @@ TEST(PlantConfig, BadConfigRefused) {
 TEST(PlantInputs, NonFiniteEffortRejectedAndCounted) {
   Plant5 plant;
   ASSERT_EQ(plant.configure(boom_model(), truck_model(), {}, {}), PlantStatus::kOk);
-  plant.reset(pose(0, 30, 10, 0.3, 20));
+  plant.reset(pose(0, 30, 10, 0.3, -20));
   const sim::PlantState<5> before = plant.state();
   Q5 bad = Q5::Zero();
   bad[2] = std::numeric_limits<double>::infinity();

@@ -25,7 +25,7 @@ TEST(PlantCoupling, AugmentedMassMatrixIsSymmetric) {
   sim::CoupledDynamics<5> dyn;
   dyn.bind(&boom, &truck, truck::gravity_in_truck(9.80665, 0.03, -0.02));
   sim::PlantState<5> y = sim::PlantState<5>::Zero();
-  y.head<5>() = pose(70, 35, -10, 0.6, 20);
+  y.head<5>() = pose(70, 35, -10, 0.6, -20);
   y.segment<5>(5) << 0.4, -0.3, 0.5, 0.2, -0.7;
   using L = sim::StateLayout<5>;
   y[L::kTruck + 1] = 0.04;   // roll
@@ -52,7 +52,7 @@ TEST(PlantEnergy, ConservedWithUndampedTruckAndFreeJoints) {
   for (int r = 0; r < 3; ++r) {
     Plant5 plant;
     ASSERT_EQ(plant.configure(boom, truck, {}, fixed_step(substeps[r])), PlantStatus::kOk);
-    plant.reset(pose(0, 30, -30, 0.4, 10));
+    plant.reset(pose(0, 30, -30, 0.4, 10));  // free joints: no limits
     sim::PlantState<5> y = plant.state();
     y[5] = 0.6;  // turntable slewing at 0.6 rad/s
     plant.set_state(y);
@@ -82,7 +82,7 @@ TEST(PlantStatics, LockedBoomSettlesToQuasiStaticEquilibrium) {
   const truck::TruckModel<double> truck = truck_model();
   Plant5 plant;
   ASSERT_EQ(plant.configure(boom, truck, {}, fixed_step()), PlantStatus::kOk);
-  const Q5 q = pose(45, 30, 0, 0.6, 20);  // reaching out over the left front
+  const Q5 q = pose(45, 30, 0, 0.6, -20);  // reaching out over the left front
   plant.reset(q);
   ASSERT_EQ(plant.status(), PlantStatus::kOk);
   const sim::PlantSample<5> rest = plant.sample();
@@ -136,7 +136,7 @@ TEST(PlantStatics, GroundLoadEqualsTotalWeightAtRest) {
     c.slope_roll_rad = slope;
     Plant5 plant;
     ASSERT_EQ(plant.configure(boom, truck, {}, c), PlantStatus::kOk);
-    plant.reset(pose(45, 40, 10, 0.5, 30));
+    plant.reset(pose(45, 40, 10, 0.5, -30));
     const double weight_N = total_kg * 9.80665 * std::cos(slope);
     EXPECT_NEAR(plant.sample().wheel_loads.total_N, weight_N, 1e-9 * weight_N);
     for (int k = 0; k < 500; ++k) plant.advance(Q5::Zero(), CommandMode::kHold);
@@ -198,7 +198,7 @@ TEST_P(PlantStops, HardStopCountedWithoutPenetration) {
   Plant5 plant;
   const sim::PlantConfig config = GetParam() == sim::Integrator::kFixedStep ? fixed_step() : dormand_prince();
   ASSERT_EQ(plant.configure(boom, truck_model(1.0, false), {}, config), PlantStatus::kOk);
-  const Q5 q0 = pose(0, 8, 0, 0.0, 0);
+  const Q5 q0 = pose(0, 8, 0, 0.0, -76);  // the bucket on its lower stop
   plant.reset(q0);
   // Hold every joint but the lower boom against gravity; the lower boom falls to 0.
   Data<double, 5> data;
@@ -246,7 +246,7 @@ TEST(PlantLocks, HoldFreezesJointsWhileTruckMoves) {
   const Model<double, 5> boom = boom_model();
   Plant5 plant;
   ASSERT_EQ(plant.configure(boom, truck_model(), {}, fixed_step()), PlantStatus::kOk);
-  const Q5 q0 = pose(0, 30, 10, 0.3, 20);
+  const Q5 q0 = pose(0, 30, 10, 0.3, -20);
   plant.reset(q0);
   const Q5 push(20000, 0, 0, 0, 0);  // slew the turntable hard, then lock it
   for (int k = 0; k < 200; ++k) plant.advance(push, CommandMode::kEffort);
@@ -276,7 +276,7 @@ TEST(PlantLocks, HoldIgnoresTheEffortsItIsSent) {
   Plant5 sent_zero;
   for (Plant5* p : {&sent_efforts, &sent_zero}) {
     ASSERT_EQ(p->configure(boom, truck_model(), {}, fixed_step()), PlantStatus::kOk);
-    p->reset(pose(0, 30, 10, 0.3, 20));
+    p->reset(pose(0, 30, 10, 0.3, -20));
     for (int k = 0; k < 100; ++k) p->advance(Q5(20000, 5000, 0, 0, 0), CommandMode::kEffort);
   }
   const Q5 large(150000, -150000, 90000, -40000, 20000);

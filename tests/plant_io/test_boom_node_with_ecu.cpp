@@ -57,7 +57,7 @@ struct Wire {
     EXPECT_EQ(ecu.configure(boom, truck, ecfg, addr, 0), ecu::ExecutiveConfigError::kOk);
     node.configure(addr, kCommandTimeout_us, 0);
     EXPECT_TRUE(tilt.configure(sim::TiltSensorConfig{}, 0));
-    q << 0.5, 0.261799, 0.1, 0.2, 0.3;
+    q << 0.5, 0.261799, 0.1, 0.2, -0.3;
   }
 
   // One period as the scenario runner does it: boom frames -> ECU, ECU tick,

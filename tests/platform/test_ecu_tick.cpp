@@ -106,7 +106,7 @@ class SensorThenEcu final : public platform::Tick {
     rig_.clock.now = now_us;
     if (sending) {
       can::JointPositions<double, kJoints> p;
-      p.position_rad_or_m = {0.4, 0.5, 0.3, 0.6, 0.2};  // at rest
+      p.position_rad_or_m = {0.4, 0.5, 0.3, 0.6, -0.2};  // at rest
       std::array<can::Frame, Set::Positions::kSpec.frames> f{};
       can::encode_all<Set::Positions>(p, counter_, rig_.addressing, f);
       counter_ = can::next_alive_counter(counter_);

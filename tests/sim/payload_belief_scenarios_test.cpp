@@ -40,7 +40,7 @@ std::string at_rest_scenario(double payload_kg, const std::string& pose) {
 }
 
 TEST(PayloadBelief, EstimateAtRestWithinTwoPercentOrThreeKg) {
-  const char* poses[] = {"[0.3, 0.5, 0.2, 0.6, 0.4]", "[1.2, 1.2, 0.8, 1.0, 0.1]", "[2.5, 0.15, -0.1, 0.2, 1.0]"};
+  const char* poses[] = {"[0.3, 0.5, 0.2, 0.6, -0.7]", "[1.2, 0.9, 0.3, 1.0, -1.2]", "[2.5, 0.15, -0.1, 0.2, -0.05]"};
   std::printf("| pose | true payload [kg] | estimate [kg] | sigma [kg] | worst error, last 1 s [kg] | within max(2 %%, 3 kg) |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (int p = 0; p < 3; ++p) {

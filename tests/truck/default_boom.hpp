@@ -41,8 +41,8 @@ inline ModelParams<double, 5> default_boom_params(double payload_kg) {
   extension.body = body(70.0, 3.063, 0.2835, 15.075, 15.075);
   JointParams<double>& bucket = p.joints[4];
   bucket.dh.a_m = 3.863;
-  bucket.q_min = 0.0;
-  bucket.q_max = 76.0 * pi / 180.0;
+  bucket.q_min = -76.0 * pi / 180.0;
+  bucket.q_max = 0.0;
   bucket.body = body(70.0, 0.45, 4.2875, 6.86875, 6.86875);
   p.tool.a_m = 0.9;
   p.payload.mass_kg = payload_kg;

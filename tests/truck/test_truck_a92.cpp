@@ -34,7 +34,7 @@ CaseSet grid_cases(double payload_kg, double turntable_step_deg, const std::vect
   const double lowers[] = {0, 15, 30, 45, 60, 75, 90};
   const double uppers[] = {-13.5, 0, 20, 40, 60, 80};
   const double extensions[] = {0.0, 1.2};
-  const double buckets[] = {0.0, 76.0};
+  const double buckets[] = {-76.0, 0.0};
   for (double dir : downhill_deg) {
     const Vec3<double> g = bt::gravity_on_slope(kG, slope_rad, dir * kDeg);
     for (double t = 0; t < 360.0; t += turntable_step_deg) {
@@ -119,7 +119,7 @@ TEST(TruckWithBoom, CoreA92CheckMatchesExplicitCases) {
   grid.count[2] = 6;
   for (std::size_t k = 0; k < 6; ++k) grid.values[2][k] = uppers[k] * kDeg;
   grid.set_uniform(3, 0.0, 1.2, 2);
-  grid.set_uniform(4, 0.0, 76.0 * kDeg, 2);
+  grid.set_uniform(4, -76.0 * kDeg, 0.0, 2);
   ASSERT_EQ(grid.size(), 24u * 7u * 6u * 2u * 2u);
   const auto r = bt::a92_stability_check(boomrt::test::default_boom_params(kRatedKg), kRatedKg, truck,
                                          grid, 24, thr);

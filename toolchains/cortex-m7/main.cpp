@@ -45,7 +45,7 @@ boomrt::ModelParams<S, kJoints> default_boom() {
   p.joints[3] = revolute<S>(S(0), S(0), S(0), S(0), S(1.2), S(70), S(3.063), S(0.2835), S(15.075));
   p.joints[3].type = boomrt::JointType::kPrismatic;
   p.joints[3].axis = boomrt::Vec3<S>(S(1), S(0), S(0));
-  p.joints[4] = revolute<S>(S(0), S(3.863), S(0), S(0), S(1.3264502315156903), S(70), S(0.45),
+  p.joints[4] = revolute<S>(S(0), S(3.863), S(0), S(-1.3264502315156903), S(0), S(70), S(0.45),
                             S(4.2875), S(6.86875));
   p.tool = {S(0), S(0.9), S(0), S(0)};
   p.payload.mass_kg = S(159);
@@ -55,7 +55,7 @@ boomrt::ModelParams<S, kJoints> default_boom() {
 }
 
 // Inputs come through volatile memory so that nothing is folded at compile time.
-volatile double g_q[kJoints] = {0.3, 0.26, 0.5, 0.6, 0.4};
+volatile double g_q[kJoints] = {0.3, 0.26, 0.5, 0.6, -0.4};
 volatile double g_qd[kJoints] = {0.1, -0.2, 0.15, 0.05, 0.3};
 volatile double g_qdd[kJoints] = {0.5, -0.4, 0.3, 0.2, -0.6};
 volatile double g_tau_out[kJoints];

@@ -99,7 +99,7 @@ void run_tick(long k_calls, int set) {
   static ecu::Executive<double, 5> exec;
   const ecu::ExecutiveConfig<double, 5> ecfg = ecu::executive_config_for(b.model, cfg.control.kp, cfg.control.kd);
   exec.configure(b.model, tm, ecfg);
-  const double offset[3][5] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
+  const double offset[3][5] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, -0.5}, {4.5, 1.2, 1.0, 0.4, -1.0}};
   const double amp[3] = {0.01, 0.1, 0.3};
   const double freq[3] = {0.2, 1.0, 2.5};
   const double slope[3] = {0.0, 0.05, -0.08};
