@@ -7,5 +7,6 @@ int cmd_dynamics(int argc, char** argv);
 int cmd_loads(int argc, char** argv);
 int cmd_envelope(int argc, char** argv);
 int cmd_sim(int argc, char** argv);
+int cmd_tip(int argc, char** argv);
 
 }  // namespace boomrt::cli

@@ -21,6 +21,7 @@ const Command kCommands[] = {
      "joint forces and the boom's wrench on the truck for one (q, qd, qdd)"},
     {"loads", boomrt::cli::cmd_loads, "the truck's wheel loads and tip-over stability under the boom"},
     {"envelope", boomrt::cli::cmd_envelope, "stability margins as the turntable slews a full turn"},
+    {"tip", boomrt::cli::cmd_tip, "the boom shape for a bucket-tip target that keeps the truck most stable"},
     {"sim", boomrt::cli::cmd_sim, "closed-loop simulation of boom, truck and ECU over CAN (scenarios)"},
 };
 

@@ -8,3 +8,5 @@ boomrt_add_gtest(boomrt_truck_tests
 boomrt_add_gtest(boomrt_truck_a92_tests
   SOURCES test_truck_a92.cpp
   LABELS unit slow)
+# The stability-optimal tip shape on the shipped machine (loaded by the machine-file loader).
+boomrt_add_gtest(boomrt_stable_tip_shape_test SOURCES stable_tip_shape_test.cpp LIBS boomrt::machine_file LABELS unit)

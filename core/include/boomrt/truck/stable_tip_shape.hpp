@@ -1,0 +1,157 @@
+#pragma once
+// The stability-optimal shape of the boom for a bucket-tip target: the boom is
+// redundant for the tip (with the platform held at a pitch, the telescope's extension
+// and the turntable and elbow branches are free), so among the shapes that put the tip
+// on the target the search picks the one the truck stands best under.
+//
+// A fixed list of candidates. First a scan: kExtensionSamples extensions evenly over
+// the telescope's range (one without a telescope) on each of the four branches
+// (turntable front/back, elbow up/down). Then, because the best shape usually sits
+// where a joint reaches its limit, one slot per branch and end of its feasible run of
+// scan samples: the boundary between the last infeasible and the first feasible
+// sample is bisected kBisectSteps times and its feasible end is scored too.
+// A candidate is feasible when the closed-form inverse reaches the target within the
+// joint limits and the boom's centre line (every joint origin and the tip) keeps
+// `clearance_m` above the ground the truck stands on. Each feasible candidate is
+// scored as `boomrt loads` scores a pose: the boom held still there, the truck's
+// quasi-static wheel loads on its (measured) slope, the minimum wheel-load ratio and
+// the centre-of-pressure margin. The choice (docs/morphing.md):
+//   - among the feasible candidates whose CoP margin is at least the envelope's
+//     warning level, or among all feasible ones when none is, the largest minimum
+//     wheel-load ratio (the normal reaction the paper manages by morphing), ties to
+//     the larger CoP margin;
+//   - the naive shape, for comparison, is what a tip controller without the search
+//     gives: the feasible candidate closest to the present joint positions.
+// Bounded cost: step(budget) evaluates at most `budget` candidates, so the search can
+// be spread over ticks. A scan candidate costs one closed-form inverse and forward
+// kinematics, plus, when feasible, a static RNEA and the five-contact-set quasi-static
+// solve; a boundary slot costs kBisectSteps more inverses. No allocation.
+#include <cstdint>
+#include <limits>
+
+#include "boomrt/dynamics/boom.hpp"
+#include "boomrt/dynamics/tip_kinematics.hpp"
+#include "boomrt/truck/assessment.hpp"
+#include "boomrt/truck/boom_load_cases.hpp"
+
+namespace boomrt {
+namespace truck {
+
+template <typename S>
+struct TipShapeConfig {
+  S platform_rad = S(0);         // platform pitch to hold (0: level)
+  S clearance_m = S(0.30);       // lowest point of the boom's centre line above the ground
+  S warning_margin_m = S(0.30);  // prefer CoP margins at least this (the envelope's warning)
+};
+
+// Why a target has no feasible shape (kOk: it has one).
+enum class TipShapeVerdict : std::uint8_t {
+  kOk = 0,
+  kNotConfigured,   // the chain was refused, or begin() was not called
+  kInvalidTarget,   // a non-finite target or gravity
+  kBelowGround,     // the target is below the ground plane plus the clearance
+  kOutOfReach,      // no extension and branch reaches it
+  kJointLimit,      // reached only outside the joint limits
+  kClearance,       // reached within the limits only with the boom too near the ground
+};
+
+const char* to_string(TipShapeVerdict v);
+
+template <typename S, int N>
+struct TipShape {
+  VecN<S, N> q = VecN<S, N>::Zero();
+  Vec3<S> tip_truck_m = Vec3<S>::Zero();  // where q puts the tip, truck axes
+  S extension_m = S(0);
+  TurntableBranch turntable = TurntableBranch::kFront;
+  ElbowBranch elbow = ElbowBranch::kUp;
+  TipSolveStatus solve = TipSolveStatus::kNotConfigured;
+  bool feasible = false;          // reached, within limits, clear of the ground
+  S clearance_m = S(0);           // lowest centre-line point above the ground
+  S min_load_ratio = S(0);        // the truck under the boom held at q
+  S cop_margin_m = S(0);
+  bool tips_over = false;
+};
+
+template <typename S, int N>
+struct TipShapeResult {
+  TipShapeVerdict verdict = TipShapeVerdict::kNotConfigured;
+  int chosen = -1;  // candidate index of the stability-optimal shape, -1 when none
+  int naive = -1;   // candidate index of the shape closest to the present joints
+  bool chosen_meets_warning = false;
+  int candidates = 0;
+  int evaluated = 0;
+  int feasible = 0;
+};
+
+template <typename S, int N, int kExtensionSamples = 49>
+class StableTipShape {
+  static_assert(kExtensionSamples >= 2, "at least the two ends of the telescope");
+
+ public:
+  static constexpr int kBranches = 4;
+  static constexpr int kBisectSteps = 6;
+  static constexpr int kBoundarySlots = kBranches * 2;
+  static constexpr int kMaxCandidates = kExtensionSamples * kBranches + kBoundarySlots;
+
+  // The boom (with the payload it carries, e.g. the estimated one), the truck and the
+  // search's constants. The boom and truck must outlive the search.
+  TipChainError configure(const Model<S, N>& boom, const TruckModel<S>& truck,
+                          const StabilityThresholds<S>& thresholds, const TipShapeConfig<S>& config);
+
+  // Starts a search for the tip at `tip_truck_m` (truck axes: ISO 8855, origin at the
+  // sprung CG) with gravity `gravity_truck_mps2` in truck axes (the slope, measured)
+  // and the boom at `q_now`. Refuses at once what needs no evaluation (kInvalidTarget,
+  // kBelowGround, kNotConfigured); otherwise kOk and step() does the rest.
+  TipShapeVerdict begin(const Vec3<S>& tip_truck_m, const Vec3<S>& gravity_truck_mps2, const VecN<S, N>& q_now);
+
+  // Evaluates up to `budget` more candidates; true once all are evaluated and the
+  // result is final.
+  bool step(int budget);
+  bool done() const { return next_ >= candidates_; }
+
+  // The whole search at once (tools and tests).
+  const TipShapeResult<S, N>& solve(const Vec3<S>& tip_truck_m, const Vec3<S>& gravity_truck_mps2,
+                                    const VecN<S, N>& q_now) {
+    if (begin(tip_truck_m, gravity_truck_mps2, q_now) == TipShapeVerdict::kOk) (void)step(candidates_);
+    return result_;
+  }
+
+  const TipShapeResult<S, N>& result() const { return result_; }
+  const TipShape<S, N>& candidate(int k) const { return shapes_[static_cast<std::size_t>(k)]; }
+  // The chosen and the naive shape: meaningful when result().verdict is kOk (and the
+  // search done); otherwise the first candidate, not feasible.
+  const TipShape<S, N>& chosen() const { return candidate(result_.chosen < 0 ? 0 : result_.chosen); }
+  const TipShape<S, N>& naive() const { return candidate(result_.naive < 0 ? 0 : result_.naive); }
+  const TipChain<S, N>& chain() const { return chain_; }
+  S ground_z_truck_m() const { return ground_z_m_; }
+
+ private:
+  void evaluate(int k);
+  void refine_boundary(int slot);
+  bool reach(TipShape<S, N>& c);  // solve and check clearance: true when feasible
+  void score(TipShape<S, N>& c);
+  void finish();
+
+  const Model<S, N>* boom_ = nullptr;
+  const TruckModel<S>* truck_ = nullptr;
+  StabilityThresholds<S> thresholds_{};
+  TipShapeConfig<S> config_{};
+  TipChain<S, N> chain_{};
+  Data<S, N> data_{};
+  S ground_z_m_ = S(0);  // the ground plane in truck axes (the contact patches' height)
+
+  Vec3<S> target0_m_ = Vec3<S>::Zero();  // the target in frame 0
+  Vec3<S> gravity_truck_ = Vec3<S>::Zero();
+  VecN<S, N> q_now_ = VecN<S, N>::Zero();
+  int samples_ = 1;
+  int scan_ = 0;  // scan candidates: samples_ x kBranches
+  int candidates_ = 0;
+  int next_ = 0;
+  std::array<TipShape<S, N>, kMaxCandidates> shapes_{};
+  TipShapeResult<S, N> result_{};
+};
+
+}  // namespace truck
+}  // namespace boomrt
+
+#include "boomrt/truck/stable_tip_shape_impl.hpp"
