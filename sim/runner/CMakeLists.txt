@@ -1,12 +1,8 @@
-# sim/runner/: one closed-loop simulation run (plant, boom node and, in lockstep,
-# the ECU on one bus), the scenarios and scenario files it runs, and what it writes
-# (run log, JSON summary, plots, settling metrics). Includes no CLI header; the
-# boomrt tool (cli/) links it.
-file(GLOB BOOMRT_SIM_RUNNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(boomrt_sim_runner STATIC ${BOOMRT_SIM_RUNNER_SOURCES})
-add_library(boomrt::sim_runner ALIAS boomrt_sim_runner)
-target_include_directories(boomrt_sim_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(boomrt_sim_runner
-  PUBLIC boomrt::core boomrt::hal boomrt::machine_file boomrt::plant boomrt::plant_io
-  PRIVATE PkgConfig::TOMLPP)
-boomrt_strict(boomrt_sim_runner)
+# sim/runner/: one closed-loop simulation run and its parts -- the loop (plant, boom
+# node, operator and, in lockstep, the ECU on one bus), the recorder (run.csv, the bus
+# capture), the statistics and summary.json, the plots -- the scenarios and scenario
+# files it runs, and settling metrics. Includes no CLI header; the boomrt tool (cli/)
+# links it.
+boomrt_sim_library(sim_runner
+  LINKS boomrt::core boomrt::hal boomrt::machine_file boomrt::plant boomrt::plant_io)
+target_link_libraries(boomrt_sim_runner PRIVATE PkgConfig::TOMLPP)

@@ -15,7 +15,7 @@
 //
 // Defaults are assumptions, not a particular sensor's data sheet: noise 0.01 deg
 // (one standard deviation; MEMS inclinometers typically state 0.01-0.1 deg), one
-// cycle of latency. The sim runner publishes it on the bus (sim_run_impl.hpp), with
+// cycle of latency. The sim runner publishes it on the bus (closed_loop.cpp), with
 // the faults of tilt_faults.hpp. Fixed size, no heap.
 #include <array>
 #include <cmath>

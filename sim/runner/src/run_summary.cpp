@@ -1,0 +1,323 @@
+#include "boomrt/sim/run_summary.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "boomrt/sim/controller_mode_name.hpp"
+#include "boomrt/sim/json_writer.hpp"
+#include "boomrt/sim/truck_eval.hpp"
+
+namespace boomrt::cli {
+namespace {
+
+template <int N>
+void write_run(JsonWriter& j, const ClosedLoop<N>& loop, const RunEnd& end) {
+  const Scenario& s = loop.scenario();
+  const SimOptions& o = loop.options();
+  j.key("scenario").value(s.name);
+  j.key("description").value(s.description);
+  j.key("controller").value(ecu::to_string(o.controller));
+  j.key("config").value(loop.machine().config.path);
+  j.key("transport").value(loop.over_socketcan() ? "socketcan" : "in-process");
+  j.key("can_interface").value(o.can_interface);
+  j.key("rate_hz").value(o.rate_hz);
+  j.key("integrator").value(o.dormand_prince ? "dormand-prince-45" : "fixed-step");
+  j.key("ecu_timing");
+  if (o.ecu_timing) {
+    j.begin_object();
+    j.key("phase_us").value(o.ecu_timing->phase_us);
+    j.key("jitter_us").value(o.ecu_timing->jitter_us);
+    j.key("skip_rate").value(o.ecu_timing->skip_rate);
+    j.key("seed").value(static_cast<double>(o.ecu_timing->seed));
+    j.key("frame_gap_us").value(o.ecu_timing->frame_gap_us);
+    j.key("skipped_releases").value(static_cast<double>(loop.skipped_releases()));
+    j.end_object();
+  } else {
+    j.null();
+  }
+  j.key("duration_s").value(loop.duration_s());
+  j.key("simulated_s").value(static_cast<double>(loop.periods_run() - 1) * loop.dt_s());
+  j.key("interrupted").value(end.interrupted);
+  j.key("wall_time_s").value(end.wall_s);
+}
+
+template <int N>
+void write_payload(JsonWriter& j, const ClosedLoop<N>& loop, const RunStatistics<N>& stats) {
+  const LoadedMachine<N>& m = loop.machine();
+  const sim::EcuTelemetry& tel = loop.telemetry();
+  // Truth and belief: the plant's payload, the machine file's, and the ECU's estimate
+  // as PayloadEstimate reported it (final; worst error over the last second).
+  j.key("payload_true_kg").value(loop.plant_model().payload.mass_kg);
+  j.key("payload_nominal_kg").value(m.model.payload.mass_kg);
+  j.key("payload_rated_kg").value(m.config.control.payload_rated_kg);
+  j.key("payload_estimation").value(m.config.control.payload_estimate);
+  const auto& pe = tel.payload_estimate;
+  j.key("payload_estimate_kg");
+  pe.has ? j.value(pe.value.mass_kg) : j.null();
+  j.key("payload_estimate_sigma_kg");
+  pe.has ? j.value(pe.value.mass_sigma_kg) : j.null();
+  j.key("payload_estimate_valid").value(pe.has && pe.value.valid);
+  j.key("payload_believed_kg");
+  pe.has ? j.value(pe.value.believed_mass_kg) : j.null();
+  j.key("payload_overload").value(pe.has && pe.value.overload);
+  const double last_t = static_cast<double>(loop.periods_run() - 1) * loop.dt_s();
+  const double worst_error = stats.worst_payload_error_kg(last_t - 1.0 - 1e-9, loop.plant_model().payload.mass_kg);
+  j.key("payload_estimate_error_kg");
+  worst_error >= 0 ? j.value(worst_error) : j.null();
+}
+
+// The boom held at its final pose: the centre-of-pressure margin against the truck's
+// true attitude (slope + lean), and what a level-ground assumption would make of it.
+template <int N>
+void write_held_margin(JsonWriter& j, const ClosedLoop<N>& loop) {
+  const Scenario& s = loop.scenario();
+  const sim::PlantSample<N>& p = loop.sample();
+  Data<double, N> d;
+  const double lean_roll = s.slope_roll_rad + p.truck.roll_rad;
+  const double lean_pitch = s.slope_pitch_rad + p.truck.pitch_rad;
+  const Vec3<double> g_true = truck::gravity_in_truck(loop.truck().gravity_mps2, lean_roll, lean_pitch);
+  const Vec3<double> g_level = truck::gravity_in_truck(loop.truck().gravity_mps2, p.truck.roll_rad, p.truck.pitch_rad);
+  const double m_true =
+      truck::applied_cop_margin(loop.truck(), truck::held_boom_cg_wrench(loop.plant_model(), d, p.q, g_true), g_true);
+  const double m_level =
+      truck::applied_cop_margin(loop.truck(), truck::held_boom_cg_wrench(loop.plant_model(), d, p.q, g_level), g_level);
+  j.key("final_held_margin_m").value(m_true);
+  j.key("final_held_margin_level_ground_m").value(m_level);
+  j.key("margin_overstated_by_level_ground_m").value(m_level - m_true);
+}
+
+// The step response, the stability minima and how the ECU ended.
+template <int N>
+void write_response(JsonWriter& j, const ClosedLoop<N>& loop, const RunStatistics<N>& stats) {
+  using Vec = VecN<double, N>;
+  const sim::PlantSample<N>& p = loop.sample();
+  const sim::EcuTelemetry& tel = loop.telemetry();
+  j.key("start_q").numbers(loop.scenario().start_q);
+  const Vec target = stats.meter().has_set_point() ? stats.meter().target() : p.q;
+  j.key("setpoint").numbers(target);
+  j.key("final_q").numbers(p.q);
+  j.key("steady_state_error").numbers(stats.meter().steady_state_error());
+  const std::optional<double> ts = stats.meter().settling_time_s();
+  j.key("settling_time_s");
+  if (ts) {
+    j.value(*ts);
+  } else {
+    j.null();
+  }
+  j.key("settling_band").numbers(stats.meter().band());
+  j.key("max_overshoot").numbers(stats.meter().overshoot());
+  j.key("max_overshoot_percent").numbers(stats.meter().overshoot_percent());
+  write_wrench(j, "final_cg_wrench", p.cg_wrench);
+  write_wrench(j, "final_mount_wrench", p.mount_wrench);
+  j.key("final_wheel_loads").numbers(p.wheel_loads.load_N);
+  j.key("min_cop_margin_m").value(stats.min_cop_margin_m());
+  j.key("min_load_ratio").value(stats.min_load_ratio());
+  j.key("wheel_lifted").value(stats.any_lifted());
+  j.key("tip_over").value(stats.tipped());
+  j.key("min_force_angle_Nrad").value(stats.min_force_angle_Nrad());
+  j.key("min_applied_force_angle_Nrad").value(stats.min_applied_force_angle_Nrad());
+  j.key("applied_tip_over_periods").value(static_cast<double>(stats.applied_tip_over_periods()));
+  write_held_margin(j, loop);
+  j.key("ecu_final_mode").value(tel.controller_status.has ? controller_mode_name(tel.controller_status.value.mode)
+                                                          : "silent");
+  j.key("ecu_fault_code").value(tel.controller_status.has ? int(tel.controller_status.value.fault_code) : 0);
+  j.key("set_points_sent").value(static_cast<double>(loop.set_points_sent()));
+  // How far the boom left the operator's path while the ECU reported RUN, and how far
+  // it ended from the set point (the judge's view of "driven wrongly while running").
+  j.key("max_path_deviation_while_running").value(stats.max_path_deviation());
+  double end_error = 0;
+  for (int i = 0; i < N; ++i) end_error = std::fmax(end_error, std::fabs(p.q[i] - target[i]));
+  j.key("final_set_point_error").value(end_error);
+  j.key("effort_periods").value(static_cast<double>(stats.effort_periods()));
+}
+
+template <int N>
+void write_attitude(JsonWriter& j, const ClosedLoop<N>& loop) {
+  const ecu::EcuNode<double, N>* ecu = loop.ecu();
+  // Chassis attitude at the end (ISO 8855): the plant's truth (slope + lean) and what
+  // the ECU took from its tilt sensor (lockstep only; null over SocketCAN and on a
+  // truck without the sensor).
+  const sim::ChassisAttitude truth = loop.true_attitude();
+  j.key("attitude_true_rad").begin_object();
+  j.key("roll").value(truth.roll_rad);
+  j.key("pitch").value(truth.pitch_rad);
+  j.end_object();
+  j.key("attitude_estimate_rad");
+  if (ecu && loop.tilt_setup().present) {
+    j.begin_object();
+    j.key("roll").value(ecu->input().chassis_roll_rad);
+    j.key("pitch").value(ecu->input().chassis_pitch_rad);
+    j.key("valid").value(ecu->input().attitude_valid);
+    j.end_object();
+  } else {
+    j.null();
+  }
+}
+
+// The simulated sensors as configured, and what the tilt sensor sent.
+template <int N>
+void write_sensors(JsonWriter& j, const ClosedLoop<N>& loop) {
+  const auto per_joint = [&](const char* key, const std::array<double, N>& v) {
+    j.key(key).begin_array();
+    for (const double x : v) j.value(x);
+    j.end_array();
+  };
+  const sim::SensorConfig<N>& psc = loop.position_sensors();
+  j.key("position_sensors").begin_object();
+  per_joint("quantum", psc.quantum);
+  per_joint("noise_std", psc.noise_std);
+  j.key("latency_s").value(psc.latency_periods * loop.dt_s());
+  j.end_object();
+  const sim::EffortSensorConfig<N>& esc = loop.effort_sensors();
+  j.key("effort_sensors").begin_object();
+  per_joint("noise_std", esc.noise_std);
+  per_joint("bias", esc.bias);
+  per_joint("quantum", esc.quantum);
+  per_joint("full_scale", esc.full_scale);
+  j.key("seed").value(static_cast<double>(esc.seed));
+  j.end_object();
+  const sim::TiltSensorCounters& tsc = loop.tilt_sensor().counters();
+  j.key("tilt_sensor").begin_object();
+  j.key("present").value(loop.tilt_setup().present);
+  j.key("frames_sent").value(static_cast<double>(tsc.frames_sent));
+  j.key("silenced_slots").value(static_cast<double>(tsc.silenced_slots));
+  j.key("faulted_frames").value(static_cast<double>(tsc.faulted_frames));
+  j.key("noise_std_rad").value(loop.tilt_sensor().config().noise_std_rad);
+  j.key("latency_s").value(loop.tilt_sensor().latency_s());
+  j.end_object();
+}
+
+// The lockstep ECU's counters and mode transitions (absent over SocketCAN).
+template <int N>
+void write_ecu_counters(JsonWriter& j, const ClosedLoop<N>& loop) {
+  const ecu::EcuNode<double, N>* ecu = loop.ecu();
+  if (ecu) {
+    const auto& c = ecu->output().counters;
+    j.key("ecu_counters").begin_object();
+    j.key("ticks").value(static_cast<double>(c.ticks));
+    j.key("set_points_accepted").value(static_cast<double>(c.set_points_accepted));
+    j.key("set_points_refused").value(static_cast<double>(c.set_points_refused));
+    j.key("envelope_limited_ticks").value(static_cast<double>(c.envelope_limited_ticks));
+    j.key("truck_rejected_steps").value(static_cast<double>(c.truck_rejected_steps));
+    j.key("moves_resumed").value(static_cast<double>(c.moves_resumed));
+    const control::EstimatorCounters& ec = ecu->executive().estimator_counters();
+    j.key("estimator_accepted").value(static_cast<double>(ec.samples_accepted));
+    j.key("estimator_missed").value(static_cast<double>(ec.samples_missed));
+    j.key("estimator_rejected_jump").value(static_cast<double>(ec.rejected_jump));
+    j.key("estimator_reacquired").value(static_cast<double>(ec.reacquired));
+    const control::PayloadCounters& pc = ecu->executive().payload_counters();
+    j.key("payload_updates").value(static_cast<double>(pc.updates));
+    j.key("payload_skipped_motion").value(static_cast<double>(pc.skipped_motion));
+    j.key("payload_restarts").value(static_cast<double>(pc.restarts));
+    j.key("overload_ticks").value(static_cast<double>(c.overload_ticks));
+    j.key("overload_refused_set_points").value(static_cast<double>(c.overload_refused_set_points));
+    const control::FaultCounters& fc = ecu->executive().fault_monitor().counters();
+    j.key("holds").value(static_cast<double>(fc.holds));
+    j.key("recoveries").value(static_cast<double>(fc.recoveries));
+    j.key("faults").value(static_cast<double>(fc.faults));
+    j.key("attitude_holds").value(static_cast<double>(fc.attitude_holds));
+    const ecu::EcuNodeCounters& nc = ecu->counters();
+    const can::TiltCounters& tc = ecu->tilt_sensor().counters();
+    j.key("tilt_frames").value(static_cast<double>(nc.tilt_frames));
+    j.key("tilt_frames_accepted").value(static_cast<double>(nc.tilt_frames_accepted));
+    j.key("tilt_frames_rejected").value(static_cast<double>(nc.tilt_frames_rejected));
+    j.key("tilt_frames_ignored").value(static_cast<double>(nc.tilt_frames_ignored));
+    j.key("tilt_invalid").value(static_cast<double>(tc.bad_dlc + tc.sensor_error + tc.not_available + tc.out_of_range));
+    j.key("tilt_not_fully_functional").value(static_cast<double>(tc.not_fully_functional));
+    j.key("tilt_implausible_range").value(static_cast<double>(tc.implausible_range));
+    j.key("tilt_implausible_rate").value(static_cast<double>(tc.implausible_rate));
+    j.key("tilt_timeout_events").value(static_cast<double>(tc.timeout_events));
+    j.key("attitude_invalid_ticks").value(static_cast<double>(nc.attitude_invalid_ticks));
+    j.key("transitions").begin_array();
+    const auto& log = ecu->transitions();
+    for (std::size_t k = 0; k < log.size(); ++k) {
+      const auto& e = log.at(k);
+      j.begin_object();
+      j.key("t_s").value(static_cast<double>(e.time_us - loop.t0_us()) * 1e-6);
+      j.key("from").value(control::to_string(e.from));
+      j.key("to").value(control::to_string(e.to));
+      j.key("cause").value(static_cast<double>(static_cast<int>(e.cause)));
+      j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+  }
+}
+
+template <int N>
+void write_boom_node(JsonWriter& j, const ClosedLoop<N>& loop) {
+  const sim::BoomNodeCounters& bc = loop.boom_counters();
+  j.key("boom_node").begin_object();
+  j.key("position_samples_sent").value(static_cast<double>(bc.position_samples_sent));
+  j.key("command_samples").value(static_cast<double>(bc.command_samples));
+  j.key("command_timeouts").value(static_cast<double>(bc.command_timeouts));
+  j.key("command_timeout_periods").value(static_cast<double>(bc.command_timeout_periods));
+  j.key("command_foreign_source").value(static_cast<double>(bc.command_foreign_source));
+  j.key("flood_frames_sent").value(static_cast<double>(bc.flood_frames_sent));
+  j.end_object();
+}
+
+void write_fault_reactions(JsonWriter& j, const std::vector<FaultReaction>& reactions) {
+  j.key("faults").begin_array();
+  for (const FaultReaction& r : reactions) {
+    j.begin_object();
+    j.key("kind").value(r.kind);
+    j.key("start_s").value(r.start_s);
+    j.key("end_s").value(r.end_s);
+    j.key("detected_after_ms");
+    if (r.detected_after_ms) {
+      j.value(*r.detected_after_ms);
+    } else {
+      j.null();
+    }
+    j.key("reaction").value(r.reaction);
+    j.key("recovered_at_s");
+    if (r.recovered_at_s) {
+      j.value(*r.recovered_at_s);
+    } else {
+      j.null();
+    }
+    j.key("driven_while_not_running_periods").value(static_cast<double>(r.driven_while_not_running));
+    j.end_object();
+  }
+  j.end_array();
+}
+
+// Where the other files are, and what became of them.
+void write_files(JsonWriter& j, const SimOptions& o, const RunEnd& end) {
+  j.key("csv").value("run.csv");
+  j.key("csv_rows").value(static_cast<double>(end.csv_rows));
+  if (!o.candump_path.empty()) {
+    j.key("candump").begin_object();
+    j.key("file").value(o.candump_path);
+    j.key("frames").value(static_cast<double>(end.captured_frames));
+    j.end_object();
+  } else {
+    j.key("candump").null();
+  }
+  j.key("plots_error").value(end.plot_error);
+}
+
+}  // namespace
+
+template <int N>
+std::string run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, const RunEnd& end) {
+  JsonWriter j;
+  j.begin_object();
+  write_run(j, loop, end);
+  write_payload(j, loop, stats);
+  write_response(j, loop, stats);
+  write_attitude(j, loop);
+  write_sensors(j, loop);
+  write_ecu_counters(j, loop);
+  write_boom_node(j, loop);
+  write_fault_reactions(j, stats.reactions());
+  write_files(j, loop.options(), end);
+  j.end_object();
+  return j.str() + "\n";
+}
+
+template std::string run_summary_json<4>(const ClosedLoop<4>&, const RunStatistics<4>&, const RunEnd&);
+template std::string run_summary_json<5>(const ClosedLoop<5>&, const RunStatistics<5>&, const RunEnd&);
+
+}  // namespace boomrt::cli
