@@ -45,6 +45,9 @@ if(TARGET boomrt)
   add_dependencies(boomrt_builtin_scenarios_supervised_test boomrt)
 endif()
 boomrt_add_gtest(boomrt_settling_test SOURCES settling_test.cpp LIBS boomrt::sim_runner LABELS unit sim)
+# Parts of one run: the operator's console and the lockstep ECU's release schedule.
+boomrt_add_gtest(boomrt_sim_run_parts_test SOURCES operator_console_test.cpp ecu_release_schedule_test.cpp
+  LIBS boomrt::sim_runner LABELS unit sim)
 # Truth and belief: the payload estimated closed loop (the README's table), the
 # overload refused, the boom weighed on its valves before it moves (~25 runs).
 if(TARGET boomrt)
