@@ -2,6 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <utility>
 
 #include "boomrt/sim/controller_mode_name.hpp"
 #include "boomrt/sim/json_writer.hpp"
@@ -9,6 +13,17 @@
 
 namespace boomrt::cli {
 namespace {
+
+// Counts, each a JSON number, in the order given.
+void write_counts(JsonWriter& j, std::initializer_list<std::pair<const char*, std::uint64_t>> counts) {
+  for (const auto& [key, n] : counts) j.key(key).value(static_cast<double>(n));
+}
+
+// A number, or null where there is none.
+void write_optional(JsonWriter& j, const char* key, const std::optional<double>& v) {
+  j.key(key);
+  v ? j.value(*v) : j.null();
+}
 
 template <int N>
 void write_run(JsonWriter& j, const ClosedLoop<N>& loop, const RunEnd& end) {
@@ -98,12 +113,7 @@ void write_response(JsonWriter& j, const ClosedLoop<N>& loop, const RunStatistic
   j.key("final_q").numbers(p.q);
   j.key("steady_state_error").numbers(stats.meter().steady_state_error());
   const std::optional<double> ts = stats.meter().settling_time_s();
-  j.key("settling_time_s");
-  if (ts) {
-    j.value(*ts);
-  } else {
-    j.null();
-  }
+  write_optional(j, "settling_time_s", ts);
   j.key("settling_band").numbers(stats.meter().band());
   j.key("max_overshoot").numbers(stats.meter().overshoot());
   j.key("max_overshoot_percent").numbers(stats.meter().overshoot_percent());
@@ -179,9 +189,8 @@ void write_sensors(JsonWriter& j, const ClosedLoop<N>& loop) {
   const sim::TiltSensorCounters& tsc = loop.tilt_sensor().counters();
   j.key("tilt_sensor").begin_object();
   j.key("present").value(loop.tilt_setup().present);
-  j.key("frames_sent").value(static_cast<double>(tsc.frames_sent));
-  j.key("silenced_slots").value(static_cast<double>(tsc.silenced_slots));
-  j.key("faulted_frames").value(static_cast<double>(tsc.faulted_frames));
+  write_counts(j, {{"frames_sent", tsc.frames_sent}, {"silenced_slots", tsc.silenced_slots},
+                   {"faulted_frames", tsc.faulted_frames}});
   j.key("noise_std_rad").value(loop.tilt_sensor().config().noise_std_rad);
   j.key("latency_s").value(loop.tilt_sensor().latency_s());
   j.end_object();
@@ -194,40 +203,28 @@ void write_ecu_counters(JsonWriter& j, const ClosedLoop<N>& loop) {
   if (ecu) {
     const auto& c = ecu->output().counters;
     j.key("ecu_counters").begin_object();
-    j.key("ticks").value(static_cast<double>(c.ticks));
-    j.key("set_points_accepted").value(static_cast<double>(c.set_points_accepted));
-    j.key("set_points_refused").value(static_cast<double>(c.set_points_refused));
-    j.key("envelope_limited_ticks").value(static_cast<double>(c.envelope_limited_ticks));
-    j.key("truck_rejected_steps").value(static_cast<double>(c.truck_rejected_steps));
-    j.key("moves_resumed").value(static_cast<double>(c.moves_resumed));
+    write_counts(j, {{"ticks", c.ticks}, {"set_points_accepted", c.set_points_accepted},
+                     {"set_points_refused", c.set_points_refused}, {"envelope_limited_ticks", c.envelope_limited_ticks},
+                     {"truck_rejected_steps", c.truck_rejected_steps}, {"moves_resumed", c.moves_resumed}});
     const control::EstimatorCounters& ec = ecu->executive().estimator_counters();
-    j.key("estimator_accepted").value(static_cast<double>(ec.samples_accepted));
-    j.key("estimator_missed").value(static_cast<double>(ec.samples_missed));
-    j.key("estimator_rejected_jump").value(static_cast<double>(ec.rejected_jump));
-    j.key("estimator_reacquired").value(static_cast<double>(ec.reacquired));
+    write_counts(j, {{"estimator_accepted", ec.samples_accepted}, {"estimator_missed", ec.samples_missed},
+                     {"estimator_rejected_jump", ec.rejected_jump}, {"estimator_reacquired", ec.reacquired}});
     const control::PayloadCounters& pc = ecu->executive().payload_counters();
-    j.key("payload_updates").value(static_cast<double>(pc.updates));
-    j.key("payload_skipped_motion").value(static_cast<double>(pc.skipped_motion));
-    j.key("payload_restarts").value(static_cast<double>(pc.restarts));
-    j.key("overload_ticks").value(static_cast<double>(c.overload_ticks));
-    j.key("overload_refused_set_points").value(static_cast<double>(c.overload_refused_set_points));
+    write_counts(j, {{"payload_updates", pc.updates}, {"payload_skipped_motion", pc.skipped_motion},
+                     {"payload_restarts", pc.restarts}, {"overload_ticks", c.overload_ticks},
+                     {"overload_refused_set_points", c.overload_refused_set_points}});
     const control::FaultCounters& fc = ecu->executive().fault_monitor().counters();
-    j.key("holds").value(static_cast<double>(fc.holds));
-    j.key("recoveries").value(static_cast<double>(fc.recoveries));
-    j.key("faults").value(static_cast<double>(fc.faults));
-    j.key("attitude_holds").value(static_cast<double>(fc.attitude_holds));
+    write_counts(j, {{"holds", fc.holds}, {"recoveries", fc.recoveries}, {"faults", fc.faults},
+                     {"attitude_holds", fc.attitude_holds}});
     const ecu::EcuNodeCounters& nc = ecu->counters();
     const can::TiltCounters& tc = ecu->tilt_sensor().counters();
-    j.key("tilt_frames").value(static_cast<double>(nc.tilt_frames));
-    j.key("tilt_frames_accepted").value(static_cast<double>(nc.tilt_frames_accepted));
-    j.key("tilt_frames_rejected").value(static_cast<double>(nc.tilt_frames_rejected));
-    j.key("tilt_frames_ignored").value(static_cast<double>(nc.tilt_frames_ignored));
-    j.key("tilt_invalid").value(static_cast<double>(tc.bad_dlc + tc.sensor_error + tc.not_available + tc.out_of_range));
-    j.key("tilt_not_fully_functional").value(static_cast<double>(tc.not_fully_functional));
-    j.key("tilt_implausible_range").value(static_cast<double>(tc.implausible_range));
-    j.key("tilt_implausible_rate").value(static_cast<double>(tc.implausible_rate));
-    j.key("tilt_timeout_events").value(static_cast<double>(tc.timeout_events));
-    j.key("attitude_invalid_ticks").value(static_cast<double>(nc.attitude_invalid_ticks));
+    write_counts(j, {{"tilt_frames", nc.tilt_frames}, {"tilt_frames_accepted", nc.tilt_frames_accepted},
+                     {"tilt_frames_rejected", nc.tilt_frames_rejected}, {"tilt_frames_ignored", nc.tilt_frames_ignored},
+                     {"tilt_invalid", tc.bad_dlc + tc.sensor_error + tc.not_available + tc.out_of_range},
+                     {"tilt_not_fully_functional", tc.not_fully_functional},
+                     {"tilt_implausible_range", tc.implausible_range}, {"tilt_implausible_rate", tc.implausible_rate},
+                     {"tilt_timeout_events", tc.timeout_events},
+                     {"attitude_invalid_ticks", nc.attitude_invalid_ticks}});
     j.key("transitions").begin_array();
     const auto& log = ecu->transitions();
     for (std::size_t k = 0; k < log.size(); ++k) {
@@ -248,12 +245,9 @@ template <int N>
 void write_boom_node(JsonWriter& j, const ClosedLoop<N>& loop) {
   const sim::BoomNodeCounters& bc = loop.boom_counters();
   j.key("boom_node").begin_object();
-  j.key("position_samples_sent").value(static_cast<double>(bc.position_samples_sent));
-  j.key("command_samples").value(static_cast<double>(bc.command_samples));
-  j.key("command_timeouts").value(static_cast<double>(bc.command_timeouts));
-  j.key("command_timeout_periods").value(static_cast<double>(bc.command_timeout_periods));
-  j.key("command_foreign_source").value(static_cast<double>(bc.command_foreign_source));
-  j.key("flood_frames_sent").value(static_cast<double>(bc.flood_frames_sent));
+  write_counts(j, {{"position_samples_sent", bc.position_samples_sent}, {"command_samples", bc.command_samples},
+                   {"command_timeouts", bc.command_timeouts}, {"command_timeout_periods", bc.command_timeout_periods},
+                   {"command_foreign_source", bc.command_foreign_source}, {"flood_frames_sent", bc.flood_frames_sent}});
   j.end_object();
 }
 
@@ -264,19 +258,9 @@ void write_fault_reactions(JsonWriter& j, const std::vector<FaultReaction>& reac
     j.key("kind").value(r.kind);
     j.key("start_s").value(r.start_s);
     j.key("end_s").value(r.end_s);
-    j.key("detected_after_ms");
-    if (r.detected_after_ms) {
-      j.value(*r.detected_after_ms);
-    } else {
-      j.null();
-    }
+    write_optional(j, "detected_after_ms", r.detected_after_ms);
     j.key("reaction").value(r.reaction);
-    j.key("recovered_at_s");
-    if (r.recovered_at_s) {
-      j.value(*r.recovered_at_s);
-    } else {
-      j.null();
-    }
+    write_optional(j, "recovered_at_s", r.recovered_at_s);
     j.key("driven_while_not_running_periods").value(static_cast<double>(r.driven_while_not_running));
     j.end_object();
   }
