@@ -30,6 +30,8 @@ if(NOT BOOMRT_CORE_ONLY)
   find_package(Threads REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  find_package(nlohmann_json 3 REQUIRED)   # the tools' JSON output
+  add_subdirectory(tool_options)
   add_subdirectory(hal)
   add_subdirectory(machine_file)
   add_subdirectory(platform)

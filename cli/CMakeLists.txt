@@ -3,6 +3,7 @@
 file(GLOB BOOMRT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(boomrt ${BOOMRT_CLI_SOURCES})
 target_include_directories(boomrt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(boomrt PRIVATE boomrt::core boomrt::machine_file boomrt::sim_runner boomrt::platform)
+target_link_libraries(boomrt PRIVATE boomrt::core boomrt::machine_file boomrt::sim_runner boomrt::platform
+  boomrt::tool_options)
 boomrt_tool(boomrt)
 boomrt_strict(boomrt)

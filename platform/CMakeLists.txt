@@ -24,7 +24,7 @@ add_library(boomrt_loopbench_support STATIC
   loopbench/cyclictest_runner.cpp
   loopbench/synthetic_tick.cpp)
 target_include_directories(boomrt_loopbench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/loopbench)
-target_link_libraries(boomrt_loopbench_support PUBLIC boomrt_platform boomrt::machine_file)
+target_link_libraries(boomrt_loopbench_support PUBLIC boomrt_platform boomrt::machine_file boomrt::tool_options)
 boomrt_strict(boomrt_loopbench_support)
 
 add_executable(boomrt-loopbench loopbench/loopbench_main.cpp)
@@ -35,7 +35,7 @@ boomrt_strict(boomrt-loopbench)
 # boomrt-cpu-gaps: how often a SCHED_FIFO thread loses its CPU (interrupts, the
 # hypervisor): the floor under the loop's compute-time tail.
 add_executable(boomrt-cpu-gaps loopbench/cpu_gaps_main.cpp)
-target_link_libraries(boomrt-cpu-gaps PRIVATE boomrt_platform)
+target_link_libraries(boomrt-cpu-gaps PRIVATE boomrt_platform boomrt::tool_options)
 boomrt_tool(boomrt-cpu-gaps)
 boomrt_strict(boomrt-cpu-gaps)
 
@@ -47,6 +47,6 @@ target_include_directories(boomrt_ecu_tick PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ec
 target_link_libraries(boomrt_ecu_tick PUBLIC boomrt_platform)
 boomrt_strict(boomrt_ecu_tick)
 add_executable(boomrt-ecu ecu/ecu_main.cpp)
-target_link_libraries(boomrt-ecu PRIVATE boomrt_ecu_tick boomrt::machine_file)
+target_link_libraries(boomrt-ecu PRIVATE boomrt_ecu_tick boomrt::machine_file boomrt::tool_options)
 boomrt_tool(boomrt-ecu)
 boomrt_strict(boomrt-ecu)

@@ -5,24 +5,17 @@
 
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/sim/json_writer.hpp"
-#include "boomrt/sim/machine_loader.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
+#include "finite_result.hpp"
 #include "joint_args.hpp"
-#include "machine_file_arg.hpp"
+#include "json_output.hpp"
+#include "subcommand.hpp"
 
 namespace boomrt::cli {
 namespace {
 
-const std::vector<OptionSpec> kOptions = {
-    {"config", true, kConfigOptionHelp},
-    {"q", true, "joint positions v1,...,vN [rad, m for prismatic joints] (required)"},
-    {"qd", true, "joint velocities v1,...,vN (default: all zero)"},
-    {"qdd", true, "joint accelerations v1,...,vN (default: all zero)"},
-    {"json", false, "print one JSON object instead of a table"},
-    {"allow-out-of-limits", false, "warn instead of failing when q is outside the joint limits"},
-    {"help", false, "show this help"},
-};
+const std::vector<OptionSpec> kOptions = joint_state_options({});
 
 void print_help() {
   std::printf(
@@ -55,6 +48,9 @@ struct RunDynamics {
     const VecN<double, N> tau = rnea(m.model, data, q, qd, qdd);
     const Wrench<double> mount = mount_wrench(data);
     const Wrench<double> cg = cg_wrench(m.model, mount);
+    if (!result_is_finite("dynamics", tau.allFinite() && finite(mount) && finite(cg), "the joint force or wrench")) {
+      return kUsageExitCode;
+    }
 
     if (args.has("json")) {
       JsonWriter j;
@@ -75,8 +71,7 @@ struct RunDynamics {
       j.key("force").numbers(cg.force_N).key("moment").numbers(cg.moment_Nm);
       j.end_object();
       j.end_object();
-      std::printf("%s\n", j.str().c_str());
-      return 0;
+      return print_json("dynamics", j);
     }
     std::printf("boomrt dynamics: %s (%d joints, payload %.1f kg)\n\n", path.c_str(), N,
                 m.config.boom.payload.mass_kg);
@@ -103,23 +98,7 @@ struct RunDynamics {
 }  // namespace
 
 int cmd_dynamics(int argc, char** argv) {
-  Args args;
-  std::string error;
-  if (!args.parse(argc, argv, 2, kOptions, error)) {
-    std::fprintf(stderr, "boomrt dynamics: %s\n", error.c_str());
-    return kUsageExitCode;
-  }
-  if (args.has("help")) {
-    print_help();
-    return 0;
-  }
-  if (!args.has("q")) {
-    std::fprintf(stderr, "boomrt dynamics: --q is required (see --help)\n");
-    return kUsageExitCode;
-  }
-  std::string path;
-  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
-  return with_joint_count(path, RunDynamics{args, path});
+  return run_subcommand<RunDynamics>("dynamics", argc, argv, kOptions, print_help, {"q"});
 }
 
 }  // namespace boomrt::cli

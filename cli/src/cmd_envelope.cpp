@@ -2,36 +2,39 @@
 // turntable slews through a full turn at a given boom pose.
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <unistd.h>
 
+#include "boomrt/platform/shutdown_signal.hpp"
+#include "boomrt/sim/gnuplot.hpp"
 #include "boomrt/sim/json_writer.hpp"
-#include "boomrt/sim/machine_loader.hpp"
 #include "boomrt/sim/truck_eval.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
+#include "finite_result.hpp"
+#include "interrupted.hpp"
 #include "joint_args.hpp"
-#include "machine_file_arg.hpp"
+#include "json_output.hpp"
+#include "subcommand.hpp"
 
 namespace boomrt::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"config", true, kConfigOptionHelp},
-    {"q", true, "boom pose v1,...,vN; the turntable entry is swept (default: every joint at its\n"
+    kConfigOption,
+    {"q", true, "boom pose v1,...,vN, |q| <= 1e4; the turntable entry is swept (default: every joint at its\n"
                 "                             lower limit except the prismatic ones at their upper limit: full reach)"},
-    {"payload", true, "platform payload [kg] instead of the file's [boom.payload] mass"},
-    {"slope-roll", true, "truck roll [rad] (default 0)"},
-    {"slope-pitch", true, "truck pitch [rad] (default 0)"},
+    kPayloadOption,
+    kSlopeRollOption,
+    kSlopePitchOption,
     {"step-deg", true, "turntable step [deg] (default 5; 0.1 to 90)"},
     {"plot", true, "also draw the envelope as a polar plot into this PNG file (needs gnuplot)"},
-    {"json", false, "print one JSON object instead of a table"},
-    {"allow-out-of-limits", false, "warn instead of failing when q is outside the joint limits"},
-    {"help", false, "show this help"},
+    kJsonOption,
+    kAllowOutOfLimitsOption,
+    kHelpOption,
 };
 
 void print_help() {
@@ -51,53 +54,44 @@ struct Row {
   truck::TruckAssessment<double> a;
 };
 
-// Writes the polar plot with gnuplot: the data and the script go to temporary files,
-// the PNG to FILE.tmp, renamed into place only when gnuplot succeeded.
-bool plot_envelope(const std::string& png, const std::vector<Row>& rows, double payload_kg) {
+// Draws the polar plot through the tools' gnuplot driver: the data and the script
+// go to a temporary folder, the PNG to FILE.tmp, renamed into place on success.
+PlotOutcome plot_envelope(const std::string& png, const std::vector<Row>& rows, double payload_kg) {
   char dir_template[] = "/tmp/boomrt-envelope-XXXXXX";
   const char* dir = mkdtemp(dir_template);
   if (dir == nullptr) {
     std::fprintf(stderr, "boomrt envelope: cannot create a temporary folder for the plot\n");
-    return false;
+    return PlotOutcome::kFailed;
   }
   const std::string data = std::string(dir) + "/envelope.dat";
   const std::string script = std::string(dir) + "/envelope.gp";
   {
     std::ofstream d(data);
+    d.precision(17);
     for (const Row& r : rows) {
       d << r.angle_deg << " " << r.a.stability.cop_margin_m << " " << r.a.stability.min_load_ratio << "\n";
     }
   }
-  const std::string tmp = png + ".tmp";
   {
     std::ofstream g(script);
     g << "set terminal pngcairo size 900,900 font 'sans,11'\n"
-      << "set output '" << tmp << "'\n"
+      << "set output " << gnuplot_quoted(png + ".tmp") << "\n"
       << "set title \"boomrt envelope, payload " << payload_kg
       << " kg: stability vs turntable angle\\n0 deg = boom forward over the cab, 90 deg = left side;"
          " 0 = tip-over\"\n"
       << "set polar\nset angles degrees\nset size square\nset grid polar 30\n"
       << "set theta counterclockwise top\nset rtics\nunset border\nunset xtics\nunset ytics\n"
       << "set key bottom right\n"
-      << "plot '" << data << "' using 1:($2 > 0 ? $2 : 0) with lines lw 2 title 'CoP margin [m]', "
+      << "plot " << gnuplot_quoted(data) << " using 1:($2 > 0 ? $2 : 0) with lines lw 2 title 'CoP margin [m]', "
       << "'' using 1:($3 > 0 ? $3 : 0) with lines lw 2 dt 2 title 'min wheel-load ratio'\n";
   }
-  const std::string cmd = "gnuplot '" + script + "' 2>&1";
-  const int rc = std::system(cmd.c_str());
+  std::string error;
+  const PlotOutcome outcome = run_gnuplot(script, {png}, &platform::shutdown_flag(), error);
   std::remove(data.c_str());
   std::remove(script.c_str());
   rmdir(dir);
-  if (rc != 0) {
-    std::remove(tmp.c_str());
-    std::fprintf(stderr, "boomrt envelope: gnuplot failed (is Debian's gnuplot installed?); no plot written\n");
-    return false;
-  }
-  if (std::rename(tmp.c_str(), png.c_str()) != 0) {
-    std::fprintf(stderr, "boomrt envelope: cannot write %s\n", png.c_str());
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  if (outcome == PlotOutcome::kFailed) std::fprintf(stderr, "boomrt envelope: %s; no plot written\n", error.c_str());
+  return outcome;
 }
 
 struct RunEnvelope {
@@ -118,13 +112,10 @@ struct RunEnvelope {
       }
     }
     double roll = 0, pitch = 0, step = 5;
-    if (!read_number("envelope", args, "slope-roll", 0.0, roll) ||
-        !read_number("envelope", args, "slope-pitch", 0.0, pitch) ||
-        !read_number("envelope", args, "step-deg", 5.0, step) || !check_joint_limits("envelope", args, m, q, 0)) {
-      return kUsageExitCode;
-    }
-    if (!(step >= 0.1 && step <= 90)) {
-      std::fprintf(stderr, "boomrt envelope: --step-deg must be between 0.1 and 90 (got %g)\n", step);
+    if (!read_slope("envelope", args, roll, pitch) ||
+        !read_number("envelope", args, "step-deg", {0.1, 90, false, "a turntable step: --step-deg must be between 0.1 and 90 degrees"},
+                     5.0, step) ||
+        !check_joint_limits("envelope", args, m, q, 0)) {
       return kUsageExitCode;
     }
     truck::TruckModel<double> tm;
@@ -137,43 +128,44 @@ struct RunEnvelope {
       const double deg = std::fmin(k * step, 360.0);
       q[0] = deg * M_PI / 180.0;
       rows.push_back({deg, assess(m.model, data, tm, m.config.stability, q, zero, zero, roll, pitch)});
+      if (!result_is_finite("envelope", finite(rows.back().a), "the stability at a turntable angle")) {
+        return kUsageExitCode;
+      }
     }
     std::size_t worst = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (rows[i].a.stability.force_angle_Nrad < rows[worst].a.stability.force_angle_Nrad) worst = i;
     }
     if (const auto png = args.value("plot")) {
-      if (!plot_envelope(*png, rows, m.config.boom.payload.mass_kg)) return 1;
+      // Ctrl-C while gnuplot draws: the plot is abandoned and the tool says so.
+      if (!platform::install_shutdown_handlers()) {
+        std::fprintf(stderr, "boomrt envelope: cannot install the SIGINT/SIGTERM handlers\n");
+        return 1;
+      }
+      const PlotOutcome plotted = plot_envelope(*png, rows, m.config.boom.payload.mass_kg);
+      if (plotted == PlotOutcome::kInterrupted) return interrupted_exit("envelope", " while plotting; no plot written");
+      if (plotted == PlotOutcome::kFailed) return 1;
     }
     if (args.has("json")) {
       JsonWriter j;
       j.begin_object();
-      j.key("config").value(path);
-      j.key("pose").numbers(q);
-      j.key("payload_kg").value(m.config.boom.payload.mass_kg);
-      j.key("slope_roll_rad").value(roll);
-      j.key("slope_pitch_rad").value(pitch);
-      j.key("angles_deg").begin_array();
-      for (const Row& r : rows) j.value(r.angle_deg);
-      j.end_array();
-      j.key("min_load_ratio").begin_array();
-      for (const Row& r : rows) j.value(r.a.stability.min_load_ratio);
-      j.end_array();
-      j.key("cop_margin_m").begin_array();
-      for (const Row& r : rows) j.value(r.a.stability.cop_margin_m);
-      j.end_array();
-      j.key("force_angle").begin_array();
-      for (const Row& r : rows) j.value(r.a.stability.force_angle_Nrad);
-      j.end_array();
-      j.key("tip_over").begin_array();
-      for (const Row& r : rows) j.value(r.a.stability.tip_over);
-      j.end_array();
+      write_inputs(j, path, "pose", q, m.config.boom.payload.mass_kg, roll, pitch);
+      // One array per quantity, an entry per turntable angle.
+      auto column = [&](const char* key, auto of_row) {
+        j.key(key).begin_array();
+        for (const Row& r : rows) j.value(of_row(r));
+        j.end_array();
+      };
+      column("angles_deg", [](const Row& r) { return r.angle_deg; });
+      column("min_load_ratio", [](const Row& r) { return r.a.stability.min_load_ratio; });
+      column("cop_margin_m", [](const Row& r) { return r.a.stability.cop_margin_m; });
+      column("force_angle", [](const Row& r) { return r.a.stability.force_angle_Nrad; });
+      column("tip_over", [](const Row& r) { return r.a.stability.tip_over; });
       j.key("worst_angle_deg").value(rows[worst].angle_deg);
       j.key("worst_force_angle").value(rows[worst].a.stability.force_angle_Nrad);
       j.key("worst_critical_edge").value(truck::edge_name(rows[worst].a.stability.critical_edge));
       j.end_object();
-      std::printf("%s\n", j.str().c_str());
-      return 0;
+      return print_json("envelope", j);
     }
     std::printf("boomrt envelope: %s (payload %.1f kg, roll %.4f, pitch %.4f rad)\n", path.c_str(),
                 m.config.boom.payload.mass_kg, roll, pitch);
@@ -198,19 +190,7 @@ struct RunEnvelope {
 }  // namespace
 
 int cmd_envelope(int argc, char** argv) {
-  Args args;
-  std::string error;
-  if (!args.parse(argc, argv, 2, kOptions, error)) {
-    std::fprintf(stderr, "boomrt envelope: %s\n", error.c_str());
-    return kUsageExitCode;
-  }
-  if (args.has("help")) {
-    print_help();
-    return 0;
-  }
-  std::string path;
-  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
-  return with_joint_count(path, RunEnvelope{args, path});
+  return run_subcommand<RunEnvelope>("envelope", argc, argv, kOptions, print_help);
 }
 
 }  // namespace boomrt::cli

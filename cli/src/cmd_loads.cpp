@@ -4,28 +4,18 @@
 #include <vector>
 
 #include "boomrt/sim/json_writer.hpp"
-#include "boomrt/sim/machine_loader.hpp"
 #include "boomrt/sim/truck_eval.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
+#include "finite_result.hpp"
 #include "joint_args.hpp"
-#include "machine_file_arg.hpp"
+#include "json_output.hpp"
+#include "subcommand.hpp"
 
 namespace boomrt::cli {
 namespace {
 
-const std::vector<OptionSpec> kOptions = {
-    {"config", true, kConfigOptionHelp},
-    {"q", true, "joint positions v1,...,vN [rad, m] (required)"},
-    {"qd", true, "joint velocities (default: all zero)"},
-    {"qdd", true, "joint accelerations (default: all zero)"},
-    {"payload", true, "platform payload [kg] instead of the file's [boom.payload] mass"},
-    {"slope-roll", true, "truck roll relative to level [rad], ISO 8855 (left side up > 0; default 0)"},
-    {"slope-pitch", true, "truck pitch relative to level [rad], ISO 8855 (nose down > 0; default 0)"},
-    {"json", false, "print one JSON object instead of a table"},
-    {"allow-out-of-limits", false, "warn instead of failing when q is outside the joint limits"},
-    {"help", false, "show this help"},
-};
+const std::vector<OptionSpec> kOptions = joint_state_options({kPayloadOption, kSlopeRollOption, kSlopePitchOption});
 
 void print_help() {
   std::printf(
@@ -51,26 +41,21 @@ struct RunLoads {
     double roll = 0, pitch = 0;
     if (!read_joint_vector("loads", args, "q", m, true, q) || !read_joint_vector("loads", args, "qd", m, false, qd) ||
         !read_joint_vector("loads", args, "qdd", m, false, qdd) ||
-        !read_number("loads", args, "slope-roll", 0.0, roll) ||
-        !read_number("loads", args, "slope-pitch", 0.0, pitch) || !check_joint_limits("loads", args, m, q)) {
+        !read_slope("loads", args, roll, pitch) || !check_joint_limits("loads", args, m, q)) {
       return kUsageExitCode;
     }
     truck::TruckModel<double> tm;
     if (!build_truck_model(m, tm)) return config::kConfigExitCode;
     Data<double, N> data;
     const truck::TruckAssessment<double> a = assess(m.model, data, tm, m.config.stability, q, qd, qdd, roll, pitch);
+    if (!result_is_finite("loads", finite(a), "the wheel loads or stability")) return kUsageExitCode;
     if (args.has("json")) {
       JsonWriter j;
       j.begin_object();
-      j.key("config").value(path);
-      j.key("q").numbers(q);
-      j.key("payload_kg").value(m.config.boom.payload.mass_kg);
-      j.key("slope_roll_rad").value(roll);
-      j.key("slope_pitch_rad").value(pitch);
+      write_inputs(j, path, "q", q, m.config.boom.payload.mass_kg, roll, pitch);
       write_assessment(j, a);
       j.end_object();
-      std::printf("%s\n", j.str().c_str());
-      return 0;
+      return print_json("loads", j);
     }
     const truck::Stability<double>& s = a.stability;
     std::printf("boomrt loads: %s (payload %.1f kg, roll %.4f rad, pitch %.4f rad)\n\n", path.c_str(),
@@ -100,20 +85,6 @@ struct RunLoads {
 
 }  // namespace
 
-int cmd_loads(int argc, char** argv) {
-  Args args;
-  std::string error;
-  if (!args.parse(argc, argv, 2, kOptions, error)) {
-    std::fprintf(stderr, "boomrt loads: %s\n", error.c_str());
-    return kUsageExitCode;
-  }
-  if (args.has("help")) {
-    print_help();
-    return 0;
-  }
-  std::string path;
-  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
-  return with_joint_count(path, RunLoads{args, path});
-}
+int cmd_loads(int argc, char** argv) { return run_subcommand<RunLoads>("loads", argc, argv, kOptions, print_help); }
 
 }  // namespace boomrt::cli

@@ -8,23 +8,24 @@
 
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/sim/machine_loader.hpp"
+#include "boomrt/sim/run_plots.hpp"
 #include "boomrt/sim/scenario.hpp"
 #include "boomrt/sim/sim_run.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
+#include "interrupted.hpp"
 #include "joint_args.hpp"
-#include "machine_file_arg.hpp"
+#include "subcommand.hpp"
 
 namespace boomrt::cli {
 namespace {
-
 
 const char* kDefaultScenarios = "paper-sim1,paper-sim2";
 
 const std::vector<OptionSpec> kOptions = {
     {"scenario", true, "built-in scenario name(s), comma-separated, or a scenario .toml file\n"
                        "                             (default paper-sim1,paper-sim2)"},
-    {"config", true, kConfigOptionHelp},
+    kConfigOption,
     {"out", true, "output folder (default sim-out); with several scenarios, one sub-folder each"},
     {"duration", true, "simulated time [s] instead of the scenario's"},
     {"controller", true, "pd | pd-gravity | computed-torque (default: the scenario's, else the machine file's)"},
@@ -45,7 +46,7 @@ const std::vector<OptionSpec> kOptions = {
                       "                             with --can, what this process sends and receives); one scenario"},
     {"no-plots", false, "skip the PNG plots"},
     {"json", false, "print each run's summary.json to stdout instead of the table"},
-    {"help", false, "show this help"},
+    kHelpOption,
 };
 
 void print_help() {
@@ -138,6 +139,11 @@ struct RunSim {
         std::fprintf(stderr, "boomrt sim: %s\n", error.c_str());
         return kUsageExitCode;
       }
+      if (s.payload_kg && !(*s.payload_kg <= kMaxPayloadKg)) {
+        std::fprintf(stderr, "boomrt sim: scenario '%s': payload = %g kg is above %g kg, the range the models compute\n",
+                     s.name.c_str(), *s.payload_kg, kMaxPayloadKg);
+        return kUsageExitCode;
+      }
       SimOptions o = base;
       // The law: --controller, else the scenario's, else the machine file's.
       if (!controller_given) o.controller = m.config.control.law;
@@ -147,6 +153,10 @@ struct RunSim {
       std::filesystem::create_directories(o.out_dir, ec);
       if (ec) {
         std::fprintf(stderr, "boomrt sim: --out: cannot create %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+        return kUsageExitCode;
+      }
+      if (!remove_stale_run_files(o.out_dir, error)) {
+        std::fprintf(stderr, "boomrt sim: --out: %s\n", error.c_str());
         return kUsageExitCode;
       }
       truck::TruckModel<double> tm;
@@ -163,11 +173,8 @@ struct RunSim {
       } else if (rc == 0) {
         run->print_digest(stdout);
       }
-      if (platform::shutdown_requested()) {
-        // Interrupted: the run's files say so (summary "interrupted"); 128 + SIGINT as a shell reports it.
-        std::fprintf(stderr, "boomrt sim: interrupted by signal %d\n", platform::shutdown_signal_number());
-        return 128 + platform::shutdown_signal_number();
-      }
+      // Interrupted, in the loop or while plotting: the run's files say so (summary "interrupted").
+      if (platform::shutdown_requested()) return interrupted_exit("sim", "");
     }
     return exit_code;
   }
@@ -177,15 +184,7 @@ struct RunSim {
 
 int cmd_sim(int argc, char** argv) {
   Args args;
-  std::string error;
-  if (!args.parse(argc, argv, 2, kOptions, error)) {
-    std::fprintf(stderr, "boomrt sim: %s (see boomrt sim --help)\n", error.c_str());
-    return kUsageExitCode;
-  }
-  if (args.has("help")) {
-    print_help();
-    return 0;
-  }
+  if (const auto done = parse_subcommand("sim", argc, argv, kOptions, print_help, args)) return *done;
   std::string path;
   if (!machine_file_arg(args, path)) return config::kConfigExitCode;
   RunSim r{args, path, {}, {}, false, {}};
@@ -202,16 +201,10 @@ int cmd_sim(int argc, char** argv) {
     }
     r.controller_given = true;
   }
-  if (!read_number("sim", args, "duration", 0.0, r.base.duration_s) ||
-      !read_number("sim", args, "rate", 1000.0, r.base.rate_hz)) {
-    return kUsageExitCode;
-  }
-  if (args.has("duration") && !(r.base.duration_s > 0 && r.base.duration_s <= 3600)) {
-    std::fprintf(stderr, "boomrt sim: --duration must be in (0, 3600] s\n");
-    return kUsageExitCode;
-  }
-  if (!(r.base.rate_hz >= 10 && r.base.rate_hz <= 10000)) {
-    std::fprintf(stderr, "boomrt sim: --rate must be in [10, 10000] Hz\n");
+  if (!read_number("sim", args, "duration", {0, 3600, true, "a time in s: --duration must be in (0, 3600] s"}, 0.0,
+                   r.base.duration_s) ||
+      !read_number("sim", args, "rate", {10, 10000, false, "a rate in Hz: --rate must be in [10, 10000] Hz"}, 1000.0,
+                   r.base.rate_hz)) {
     return kUsageExitCode;
   }
   if (const auto i = args.value("integrator")) {
@@ -224,10 +217,11 @@ int cmd_sim(int argc, char** argv) {
   if (args.has("ecu-phase-us")) {
     EcuTiming t;
     double seed = 1;
-    if (!read_number("sim", args, "ecu-phase-us", 0.0, t.phase_us) ||
-        !read_number("sim", args, "ecu-jitter-us", 0.0, t.jitter_us) ||
-        !read_number("sim", args, "ecu-skip-rate", 0.0, t.skip_rate) || !read_number("sim", args, "seed", 1.0, seed) ||
-        !read_number("sim", args, "frame-gap-us", 0.0, t.frame_gap_us)) {
+    if (!read_number("sim", args, "ecu-phase-us", kFiniteNumber, 0.0, t.phase_us) ||
+        !read_number("sim", args, "ecu-jitter-us", kFiniteNumber, 0.0, t.jitter_us) ||
+        !read_number("sim", args, "ecu-skip-rate", kFiniteNumber, 0.0, t.skip_rate) ||
+        !read_number("sim", args, "seed", kFiniteNumber, 1.0, seed) ||
+        !read_number("sim", args, "frame-gap-us", kFiniteNumber, 0.0, t.frame_gap_us)) {
       return kUsageExitCode;
     }
     const double period_us = 1e6 / r.base.rate_hz;

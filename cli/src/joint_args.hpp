@@ -1,6 +1,8 @@
 #pragma once
-// Reading a machine's joint vectors (--q, --qd, --qdd) from the command line and
-// checking them against the joint limits, shared by the subcommands.
+// Reading a machine's inputs from the command line (--q, --qd, --qdd, --payload,
+// the slope) within the bounds of input_limits.hpp and checking the pose against
+// the joint limits, shared by the subcommands.
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -8,6 +10,7 @@
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/sim/machine_loader.hpp"
 #include "cli_args.hpp"
+#include "input_limits.hpp"
 
 namespace boomrt::cli {
 
@@ -24,12 +27,20 @@ bool read_joint_vector(const char* command, const Args& args, const char* name, 
   }
   std::vector<double> values;
   std::string error;
-  if (!parse_vector(name, *text, N, values, error)) {
+  if (!parse_number_list(name, *text, N, values, error)) {
     std::fprintf(stderr, "boomrt %s: %s (the machine in %s has %d joints)\n", command, error.c_str(),
                  m.config.path.c_str(), N);
     return false;
   }
-  for (int i = 0; i < N; ++i) v[i] = values[static_cast<std::size_t>(i)];
+  const double bound = joint_vector_bound(name);
+  for (int i = 0; i < N; ++i) {
+    v[i] = values[static_cast<std::size_t>(i)];
+    if (std::fabs(v[i]) > bound) {
+      std::fprintf(stderr, "boomrt %s: --%s entry %d = %.17g is outside [-%g, %g], the range the models compute\n",
+                   command, name, i + 1, v[i], bound, bound);
+      return false;
+    }
+  }
   return true;
 }
 
@@ -55,35 +66,39 @@ bool check_joint_limits(const char* command, const Args& args, const LoadedMachi
   return true;
 }
 
-// A finite number option, or `fallback` when absent.
-inline bool read_number(const char* command, const Args& args, const char* name, double fallback, double& out) {
+inline const NumberRange kFiniteNumber{-1.7976931348623157e308, 1.7976931348623157e308, false, "a finite number"};
+
+// Number option `name` in `range`, or `fallback` when absent.
+inline bool read_number(const char* command, const Args& args, const char* name, const NumberRange& range,
+                        double fallback, double& out) {
   out = fallback;
-  const auto text = args.value(name);
-  if (!text) return true;
-  if (!parse_number(*text, out)) {
-    std::fprintf(stderr, "boomrt %s: --%s: '%s' is not a finite number\n", command, name, text->c_str());
-    return false;
-  }
-  return true;
+  std::string error;
+  if (tool_options::read_double(args, name, range, out, error)) return true;
+  std::fprintf(stderr, "boomrt %s: %s\n", command, error.c_str());
+  return false;
+}
+
+// --slope-roll and --slope-pitch [rad], 0 when absent.
+inline bool read_slope(const char* command, const Args& args, double& roll, double& pitch) {
+  const NumberRange slope{-kMaxSlopeRad, kMaxSlopeRad, false, "a slope in [-pi/2, pi/2] rad"};
+  return read_number(command, args, "slope-roll", slope, 0.0, roll) &&
+         read_number(command, args, "slope-pitch", slope, 0.0, pitch);
 }
 
 // Loads the machine and applies --payload: the shared front half of loads and envelope.
 template <int N>
 bool load_with_payload(const char* command, const Args& args, const std::string& path, LoadedMachine<N>& m) {
   if (!load_machine<N>(path, m)) return false;
-  if (const auto text = args.value("payload")) {
-    double kg = 0;
-    if (!parse_number(*text, kg) || kg < 0) {
-      std::fprintf(stderr, "boomrt %s: --payload: '%s' is not a non-negative mass in kg\n", command,
-                   text->c_str());
-      return false;
-    }
-    m.config.boom.payload.mass_kg = kg;
-    config::ConfigError err;
-    if (!config::build_model_from<N>(m.config, m.model, err)) {
-      std::fprintf(stderr, "boomrt %s: %s\n", command, err.to_string().c_str());
-      return false;
-    }
+  if (!args.has("payload")) return true;
+  double kg = 0;
+  if (!read_number(command, args, "payload", {0, kMaxPayloadKg, false, "a mass in kg in [0, 1e5]"}, 0.0, kg)) {
+    return false;
+  }
+  m.config.boom.payload.mass_kg = kg;
+  config::ConfigError err;
+  if (!config::build_model_from<N>(m.config, m.model, err)) {
+    std::fprintf(stderr, "boomrt %s: %s\n", command, err.to_string().c_str());
+    return false;
   }
   return true;
 }

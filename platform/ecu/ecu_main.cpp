@@ -6,6 +6,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "boomrt/hal/message_filters.hpp"
 #include "boomrt/hal/monotonic_clock.hpp"
@@ -15,11 +16,11 @@
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
 #include "boomrt/platform/monotonic_time_source.hpp"
-#include "boomrt/platform/parse_number.hpp"
 #include "boomrt/platform/periodic_loop.hpp"
 #include "boomrt/platform/realtime_setup.hpp"
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/platform/stats_report.hpp"
+#include "boomrt/tool_options/option_parser.hpp"
 #include "boomrt/truck/build_truck.hpp"
 #include "boomrt/version.hpp"
 #include "ecu_tick.hpp"
@@ -28,7 +29,6 @@ namespace {
 
 using namespace boomrt;
 
-constexpr int kExitUsage = 2;
 constexpr int kExitCan = 3;
 
 const char* usage() {
@@ -59,58 +59,39 @@ struct EcuOptions {
   double seconds = 0;
 };
 
-// 1 run, 0 help, -1 error (message printed).
-int parse(int argc, char** argv, EcuOptions& o) {
-  auto fail = [](const std::string& msg) {
-    std::fprintf(stderr, "boomrt-ecu: %s\n%s", msg.c_str(), usage());
-    return -1;
-  };
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    auto need = [&]() { return v != nullptr; };
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage(), stdout);
-      return 0;
-    } else if (a == "--version") {
-      std::printf("boomrt-ecu %s\n", BOOMRT_VERSION_STRING);
-      return 0;
-    } else if (a == "--no-rt") {
-      o.rt = false;
-    } else if (a == "--can") {
-      if (!need()) return fail("--can needs an interface name");
-      o.can_interface = argv[++i];
-    } else if (a == "--config") {
-      if (!need() || *v == '\0') return fail("--config needs a file");
-      o.config_path = argv[++i];
-    } else if (a == "--controller") {
-      if (!need() || !ecu::controller_kind_from(v, o.controller)) {
-        return fail("--controller needs pd, pd-gravity or computed-torque");
-      }
-      o.controller_given = true;
-      ++i;
-    } else if (a == "--rate") {
-      if (!need() || !platform::parse_double(v, o.rate_hz) || o.rate_hz < 1 || o.rate_hz > 10000) {
-        return fail("--rate needs a rate in Hz in [1, 10000]");
-      }
-      ++i;
-    } else if (a == "--priority") {
-      if (!need() || !platform::parse_int(v, 1, 99, o.priority)) return fail("--priority needs 1..99");
-      ++i;
-    } else if (a == "--cpu") {
-      if (!need() || !platform::parse_int(v, 0, 1023, o.cpu)) return fail("--cpu needs a CPU number 0..1023");
-      ++i;
-    } else if (a == "--seconds") {
-      if (!need() || !platform::parse_double(v, o.seconds) || !(o.seconds > 0) || o.seconds > 1e7) {
-        return fail("--seconds needs a duration in (0, 1e7] s");
-      }
-      ++i;
-    } else {
-      return fail("unknown argument '" + a + "'");
-    }
+const std::vector<tool_options::OptionSpec> kOptions = {
+    {"can", true, ""},   {"config", true, ""}, {"controller", true, ""}, {"rate", true, ""}, {"priority", true, ""},
+    {"cpu", true, ""},   {"no-rt", false, ""}, {"seconds", true, ""},    {"help", false, ""}, {"version", false, ""},
+};
+
+// Reads the options into `o`; false with `error` set on bad input.
+bool read_options(const tool_options::Args& args, EcuOptions& o, std::string& error) {
+  using tool_options::read_double;
+  using tool_options::read_int;
+  o.rt = !args.has("no-rt");
+  o.can_interface = args.value("can").value_or("");
+  if (o.can_interface.empty()) {
+    error = "--can IFNAME is required";
+    return false;
   }
-  if (o.can_interface.empty()) return fail("--can IFNAME is required");
-  return 1;
+  if (const auto c = args.value("config")) {
+    if (c->empty()) {
+      error = "--config needs a file";  // an empty path would mean the default file
+      return false;
+    }
+    o.config_path = *c;
+  }
+  if (const auto law = args.value("controller")) {
+    if (!ecu::controller_kind_from(law->c_str(), o.controller)) {
+      error = "--controller needs pd, pd-gravity or computed-torque (got '" + *law + "')";
+      return false;
+    }
+    o.controller_given = true;
+  }
+  return read_double(args, "rate", {1, 10000, false, "a rate in Hz in [1, 10000]"}, o.rate_hz, error) &&
+         read_int(args, "priority", 1, 99, "a SCHED_FIFO priority in 1..99", o.priority, error) &&
+         read_int(args, "cpu", 0, 1023, "a CPU number in 0..1023", o.cpu, error) &&
+         read_double(args, "seconds", {0, 1e7, true, "a duration in (0, 1e7] s"}, o.seconds, error);
 }
 
 // The node's record of its state changes, oldest first, on CLOCK_MONOTONIC (the
@@ -135,8 +116,13 @@ void print_transitions(std::FILE* out, const ecu::Node::Transitions& log) {
 
 int main(int argc, char** argv) {
   EcuOptions opt;
-  const int p = parse(argc, argv, opt);
-  if (p <= 0) return p == 0 ? 0 : kExitUsage;
+  tool_options::Args args;
+  if (const auto done = tool_options::parse_or_answer("boomrt-ecu", usage(), BOOMRT_VERSION_STRING, argc, argv, 1,
+                                                      kOptions, args)) {
+    return *done;
+  }
+  std::string error;
+  if (!read_options(args, opt, error)) return tool_options::usage_error("boomrt-ecu", error);
 
   // Configuration: a 5-joint boom (the compiled joint count).
   int joints = 0;

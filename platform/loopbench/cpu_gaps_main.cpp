@@ -6,21 +6,23 @@
 // time, it tells guest interrupts from time the host takes, which no code of the
 // loop can win back. The loop's compute-time tail follows the gaps: a tick of W us
 // is hit with probability ~ rate x W.
-//   usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P] | --version
+//   usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P] | --version | --help
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <string>
+#include <vector>
 
-#include "boomrt/platform/parse_number.hpp"
 #include "boomrt/platform/realtime_setup.hpp"
+#include "boomrt/tool_options/option_parser.hpp"
 #include "boomrt/version.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: boomrt-cpu-gaps --seconds S [--cpu N] [--priority P]\n"
-    "       boomrt-cpu-gaps --version\n"
+    "       boomrt-cpu-gaps --version | --help\n"
     "  Spins a SCHED_FIFO thread on CPU N (default 0) at priority P (default 80) for S\n"
     "  seconds (0 < S <= 600) and prints how many gaps of 1 us or more it saw per second,\n"
     "  by length, and the share of the time they took.\n";
@@ -37,39 +39,27 @@ struct GapBin {
   std::uint64_t count;
 };
 
+const std::vector<boomrt::tool_options::OptionSpec> kOptions = {
+    {"seconds", true, ""}, {"cpu", true, ""}, {"priority", true, ""}, {"help", false, ""}, {"version", false, ""}};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace opts = boomrt::tool_options;
   double seconds = 0;
   int cpu = 0;
   int priority = 80;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--version") == 0) {
-      std::printf("boomrt-cpu-gaps %s\n", BOOMRT_VERSION_STRING);
-      return 0;
-    }
-    const bool has_value = i + 1 < argc;
-    const char* v = has_value ? argv[i + 1] : "";
-    bool ok = has_value;
-    if (std::strcmp(argv[i], "--seconds") == 0) {
-      ok = ok && boomrt::platform::parse_double(v, seconds) && seconds > 0 && seconds <= 600;
-    } else if (std::strcmp(argv[i], "--cpu") == 0) {
-      ok = ok && boomrt::platform::parse_int(v, 0, 1023, cpu);
-    } else if (std::strcmp(argv[i], "--priority") == 0) {
-      ok = ok && boomrt::platform::parse_int(v, 1, 99, priority);
-    } else {
-      std::fprintf(stderr, "boomrt-cpu-gaps: unknown argument '%s'\n%s", argv[i], kUsage);
-      return 2;
-    }
-    if (!ok) {
-      std::fprintf(stderr, "boomrt-cpu-gaps: %s: bad or missing value '%s'\n%s", argv[i], v, kUsage);
-      return 2;
-    }
-    ++i;
+  opts::Args args;
+  if (const auto done = opts::parse_or_answer("boomrt-cpu-gaps", kUsage, BOOMRT_VERSION_STRING, argc, argv, 1, kOptions,
+                                              args)) {
+    return *done;
   }
-  if (!(seconds > 0)) {
-    std::fprintf(stderr, "boomrt-cpu-gaps: --seconds S is required\n%s", kUsage);
-    return 2;
+  std::string error;
+  if (!args.has("seconds")) return opts::usage_error("boomrt-cpu-gaps", "--seconds S is required");
+  if (!opts::read_double(args, "seconds", {0, 600, true, "a number of seconds in (0, 600]"}, seconds, error) ||
+      !opts::read_int(args, "cpu", 0, 1023, "a CPU number in 0..1023", cpu, error) ||
+      !opts::read_int(args, "priority", 1, 99, "a SCHED_FIFO priority in 1..99", priority, error)) {
+    return opts::usage_error("boomrt-cpu-gaps", error);
   }
 
   boomrt::platform::RealtimeConfig rc;

@@ -185,14 +185,14 @@ int main(int argc, char** argv) {
     case loopbench::ParseOutcome::kHelp: std::fputs(loopbench::loopbench_usage(), stdout); return 0;
     case loopbench::ParseOutcome::kVersion: std::printf("boomrt-loopbench %s\n", BOOMRT_VERSION_STRING); return 0;
     case loopbench::ParseOutcome::kError:
-      std::fprintf(stderr, "boomrt-loopbench: %s\n%s", error.c_str(), loopbench::loopbench_usage());
+      std::fprintf(stderr, "boomrt-loopbench: %s (usage: boomrt-loopbench --help)\n", error.c_str());
       return kExitUsage;
     case loopbench::ParseOutcome::kRun: break;
   }
   const long cpus = sysconf(_SC_NPROCESSORS_CONF);
   if (opt.cpu >= 0 && cpus > 0 && opt.cpu >= cpus) {
-    std::fprintf(stderr, "boomrt-loopbench: --cpu %d: this machine has CPUs 0..%ld\n%s", opt.cpu, cpus - 1,
-                 loopbench::loopbench_usage());
+    std::fprintf(stderr, "boomrt-loopbench: --cpu %d: this machine has CPUs 0..%ld (usage: boomrt-loopbench --help)\n",
+                 opt.cpu, cpus - 1);
     return kExitUsage;
   }
 

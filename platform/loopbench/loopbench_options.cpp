@@ -1,13 +1,14 @@
 #include "loopbench_options.hpp"
 
 #include <cstring>
+#include <vector>
 
-#include "boomrt/platform/parse_number.hpp"
+#include "boomrt/tool_options/option_parser.hpp"
 
 namespace boomrt::loopbench {
 
-using platform::parse_double;
-using platform::parse_int;
+using tool_options::read_double;
+using tool_options::read_int;
 
 const char* to_string(Workload w) {
   switch (w) {
@@ -57,86 +58,50 @@ const char* loopbench_usage() {
          "  --json           one JSON object on stdout instead of the table\n";
 }
 
+namespace {
+
+const std::vector<tool_options::OptionSpec> kOptions = {
+    {"seconds", true, ""},        {"rate", true, ""},     {"rt", false, ""},
+    {"priority", true, ""},       {"cpu", true, ""},      {"prepare-lead-us", true, ""},
+    {"config", true, ""},         {"no-cyclictest", false, ""}, {"json", false, ""},
+    {"workload", true, ""},       {"help", false, ""},    {"version", false, ""},
+};
+
+}  // namespace
+
 ParseOutcome parse_loopbench_args(int argc, const char* const* argv, LoopbenchOptions& out, std::string& error) {
   out = LoopbenchOptions{};
-  bool have_seconds = false;
-  for (int i = 1; i < argc; ++i) {
-    const char* arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    auto value_of = [&](const char* name) -> const char* {
-      if (!has_value) {
-        error = std::string(name) + " needs a value";
-        return nullptr;
-      }
-      return argv[++i];
-    };
-    if (std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0) return ParseOutcome::kHelp;
-    if (std::strcmp(arg, "--version") == 0) return ParseOutcome::kVersion;
-    if (std::strcmp(arg, "--rt") == 0) {
-      out.rt = true;
-    } else if (std::strcmp(arg, "--json") == 0) {
-      out.json = true;
-    } else if (std::strcmp(arg, "--no-cyclictest") == 0) {
-      out.run_cyclictest = false;
-    } else if (std::strcmp(arg, "--seconds") == 0) {
-      const char* v = value_of("--seconds");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_double(v, out.seconds) || !(out.seconds > 0) || out.seconds > 86400) {
-        error = std::string("--seconds: '") + v + "' is not a number of seconds in (0, 86400]";
-        return ParseOutcome::kError;
-      }
-      have_seconds = true;
-    } else if (std::strcmp(arg, "--rate") == 0) {
-      const char* v = value_of("--rate");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_double(v, out.rate_hz) || out.rate_hz < 1 || out.rate_hz > 100000) {
-        error = std::string("--rate: '") + v + "' is not a rate in Hz in [1, 100000]";
-        return ParseOutcome::kError;
-      }
-    } else if (std::strcmp(arg, "--priority") == 0) {
-      const char* v = value_of("--priority");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_int(v, 1, 99, out.priority)) {
-        error = std::string("--priority: '") + v + "' is not a SCHED_FIFO priority in 1..99";
-        return ParseOutcome::kError;
-      }
-    } else if (std::strcmp(arg, "--cpu") == 0) {
-      const char* v = value_of("--cpu");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_int(v, 0, 1023, out.cpu)) {
-        error = std::string("--cpu: '") + v + "' is not a CPU number in 0..1023";
-        return ParseOutcome::kError;
-      }
-    } else if (std::strcmp(arg, "--prepare-lead-us") == 0) {
-      const char* v = value_of("--prepare-lead-us");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_double(v, out.prepare_lead_us) || !(out.prepare_lead_us >= 0) || out.prepare_lead_us > 1e6) {
-        error = std::string("--prepare-lead-us: '") + v + "' is not a time in us in [0, 1e6]";
-        return ParseOutcome::kError;
-      }
-    } else if (std::strcmp(arg, "--workload") == 0) {
-      const char* v = value_of("--workload");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (!parse_workload(v, out.workload)) {
-        error = std::string("--workload: '") + v + "' is not one of steady, setpoints, faults, mixed";
-        return ParseOutcome::kError;
-      }
-    } else if (std::strcmp(arg, "--config") == 0) {
-      const char* v = value_of("--config");
-      if (v == nullptr) return ParseOutcome::kError;
-      if (*v == '\0') {
-        error = "--config needs a file";  // an empty path would mean the default file
-        return ParseOutcome::kError;
-      }
-      out.config_path = v;
-    } else {
-      error = std::string("unknown argument '") + arg + "'";
+  tool_options::Args args;
+  if (!args.parse(argc, argv, 1, kOptions, error)) return ParseOutcome::kError;
+  if (args.has("help")) return ParseOutcome::kHelp;
+  if (args.has("version")) return ParseOutcome::kVersion;
+  out.rt = args.has("rt");
+  out.json = args.has("json");
+  out.run_cyclictest = !args.has("no-cyclictest");
+  if (!args.has("seconds")) {
+    error = "--seconds S is required";
+    return ParseOutcome::kError;
+  }
+  if (!read_double(args, "seconds", {0, 86400, true, "a number of seconds in (0, 86400]"}, out.seconds, error) ||
+      !read_double(args, "rate", {1, 100000, false, "a rate in Hz in [1, 100000]"}, out.rate_hz, error) ||
+      !read_int(args, "priority", 1, 99, "a SCHED_FIFO priority in 1..99", out.priority, error) ||
+      !read_int(args, "cpu", 0, 1023, "a CPU number in 0..1023", out.cpu, error) ||
+      !read_double(args, "prepare-lead-us", {0, 1e6, false, "a time in us in [0, 1e6]"}, out.prepare_lead_us,
+                   error)) {
+    return ParseOutcome::kError;
+  }
+  if (const auto w = args.value("workload")) {
+    if (!parse_workload(w->c_str(), out.workload)) {
+      error = "--workload: '" + *w + "' is not one of steady, setpoints, faults, mixed";
       return ParseOutcome::kError;
     }
   }
-  if (!have_seconds) {
-    error = "--seconds S is required";
-    return ParseOutcome::kError;
+  if (const auto c = args.value("config")) {
+    if (c->empty()) {
+      error = "--config needs a file";  // an empty path would mean the default file
+      return ParseOutcome::kError;
+    }
+    out.config_path = *c;
   }
   if (out.prepare_lead_us * 1e-6 * out.rate_hz >= 1.0) {
     error = "--prepare-lead-us must be shorter than the period (1 / --rate)";

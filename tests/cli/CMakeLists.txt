@@ -1,7 +1,7 @@
 # The boomrt tool run as a user runs it: argument handling, JSON output, config errors,
-# the default machine file beside the executable, --version.
+# the default machine file beside the executable, --version, input ranges, plots.
 if(TARGET boomrt)
-  foreach(t cli config_errors truck_cli default_machine_file)
+  foreach(t cli config_errors truck_cli default_machine_file input_range plot_output)
     boomrt_add_gtest(boomrt_${t}_test SOURCES ${t}_test.cpp LIBS boomrt::machine_file boomrt::version LABELS unit cli)
     target_compile_definitions(boomrt_${t}_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>")
     add_dependencies(boomrt_${t}_test boomrt)
@@ -12,4 +12,7 @@ if(TARGET boomrt)
     endif()
     target_compile_definitions(boomrt_${t}_test PRIVATE BOOMRT_CLI_LAUNCHER="${launcher}")
   endforeach()
+  target_link_libraries(boomrt_plot_output_test PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# The tools' shared option parser and number reader, in process.
+boomrt_add_gtest(boomrt_number_text_test SOURCES number_text_test.cpp LIBS boomrt::tool_options LABELS unit cli)

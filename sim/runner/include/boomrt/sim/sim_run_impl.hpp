@@ -657,7 +657,7 @@ int SimRun<N>::run(const std::atomic<bool>* stop) {
                      {{"cop_margin_m", "CoP margin [m]", 1}, {"min_load_ratio", "min wheel-load ratio", 1},
                       {"envelope_scale", "envelope velocity scale", 1}},
                      false});
-    if (!write_plots(o_.out_dir, log_.path(), log_.header(), plots, s_.name, plot_error)) {
+    if (!write_plots(o_.out_dir, log_.path(), log_.header(), plots, s_.name, plot_error, stop)) {
       std::fprintf(stderr, "boomrt sim: plots not written: %s\n", plot_error.c_str());
     }
   }
@@ -976,7 +976,8 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   }
   j.key("plots_error").value(plot_error);
   j.end_object();
-  summary_json_ = j.str() + "\n";
+  if (!j.finish(summary_json_, error)) return false;  // a non-finite result is an error
+  summary_json_ += '\n';
   const std::string path = o_.out_dir + "/summary.json";
   if (!write_file_atomically(path, summary_json_)) {
     error = "cannot write " + path;
