@@ -6,33 +6,33 @@
 #include <vector>
 
 #include "boomrt/sim/json_writer.hpp"
-#include "boomrt/sim/machine_loader.hpp"
 #include "boomrt/sim/truck_eval.hpp"
 #include "boomrt/truck/stable_tip_shape.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "joint_args.hpp"
-#include "machine_file_arg.hpp"
+#include "json_output.hpp"
+#include "subcommand.hpp"
 #include "tip_grid.hpp"
 
 namespace boomrt::cli {
 namespace {
 
 const std::vector<OptionSpec> kOptions = {
-    {"config", true, kConfigOptionHelp},
+    kConfigOption,
     {"tip", true, "target x,y,z of the bucket tip [m], truck axes (ISO 8855: x forward, y left, z up,\n"
-                  "                             origin at the sprung CG) (required)"},
-    {"payload", true, "platform payload [kg] instead of the file's [boom.payload] mass"},
-    {"slope-roll", true, "truck roll relative to level [rad], ISO 8855 (left side up > 0; default 0)"},
-    {"slope-pitch", true, "truck pitch relative to level [rad], ISO 8855 (nose down > 0; default 0)"},
+                  "                             origin at the sprung CG), |x|, |y|, |z| <= 100 (required unless --grid)"},
+    kPayloadOption,
+    kSlopeRollOption,
+    kSlopePitchOption,
     {"from", true, "the boom's present joint positions, for the naive shape (default: all zero, within limits)"},
-    {"platform", true, "platform pitch to hold [rad] (default 0: level)"},
-    {"clearance", true, "lowest point of the boom's centre line above the ground [m] (default 0.3)"},
+    {"platform", true, "platform pitch to hold [rad], |pitch| <= pi/2 (default 0: level)"},
+    {"clearance", true, "lowest point of the boom's centre line above the ground [m], 0 to 10 (default 0.3)"},
     {"grid", false, "instead of one target: a polar grid of targets over the work envelope (12 headings,\n"
                     "                             reaches 2..10 m from the turntable axis and heights 2.5..10 m above the\n"
                     "                             ground every 0.5 m), each from the stowed boom; prints what morphing gains"},
-    {"json", false, "print one JSON object instead of a table"},
-    {"help", false, "show this help"},
+    kJsonOption,
+    kHelpOption,
 };
 
 void print_help() {
@@ -59,7 +59,7 @@ void write_shape(JsonWriter& j, const truck::TipShape<double, N>& s) {
   j.key("elbow").value(s.elbow == ElbowBranch::kUp ? "up" : "down");
   j.key("min_load_ratio").value(s.min_load_ratio);
   j.key("cop_margin_m").value(s.cop_margin_m);
-  j.key("clearance_m").value(s.clearance_m);
+  j.key("lowest_point_m").value(s.clearance_m);
   j.key("tip_over").value(s.tips_over);
 }
 
@@ -106,8 +106,7 @@ struct RunTip {
       j.key("naive_below_warning").value(s.naive_below_warning);
       j.key("chosen_above_warning_of_those").value(s.chosen_above_warning_of_those);
       j.end_object();
-      std::printf("%s\n", j.str().c_str());
-      return 0;
+      return print_json("tip", j);
     }
     std::printf("boomrt tip --grid: %s (payload %.1f kg)\n", path.c_str(), m.config.boom.payload.mass_kg);
     std::printf("  %d targets, %d reachable with a level platform\n", s.targets, s.reachable);
@@ -135,24 +134,23 @@ struct RunTip {
                    grid ? "--grid and --tip exclude each other" : "--tip is required");
       return kUsageExitCode;
     }
-    if (!grid && !parse_vector("tip", *tip_text, 3, tip, error)) {
+    if (!grid && !parse_number_list("tip", *tip_text, 3, tip, error)) {
       std::fprintf(stderr, "boomrt tip: %s\n", error.c_str());
       return kUsageExitCode;
     }
+    for (std::size_t i = 0; i < tip.size(); ++i) {
+      if (std::fabs(tip[i]) > 100.0) {
+        std::fprintf(stderr, "boomrt tip: --tip entry %zu = %.17g is outside [-100, 100] m\n", i + 1, tip[i]);
+        return kUsageExitCode;
+      }
+    }
     double roll = 0, pitch = 0, platform = 0, clearance = 0.3;
     VecN<double, N> from;
-    if (!read_number("tip", args, "slope-roll", 0.0, roll) || !read_number("tip", args, "slope-pitch", 0.0, pitch) ||
-        !read_number("tip", args, "platform", 0.0, platform) ||
-        !read_number("tip", args, "clearance", 0.3, clearance) ||
+    if (!read_slope("tip", args, roll, pitch) ||
+        !read_number("tip", args, "platform", {-M_PI / 2, M_PI / 2, false, "a pitch in [-pi/2, pi/2] rad"}, 0.0,
+                     platform) ||
+        !read_number("tip", args, "clearance", {0.0, 10.0, false, "a height in [0, 10] m"}, 0.3, clearance) ||
         !read_joint_vector("tip", args, "from", m, false, from)) {
-      return kUsageExitCode;
-    }
-    if (std::fabs(roll) > 0.5 || std::fabs(pitch) > 0.5) {
-      std::fprintf(stderr, "boomrt tip: --slope-roll/--slope-pitch: at most 0.5 rad (28.6 deg)\n");
-      return kUsageExitCode;
-    }
-    if (std::fabs(platform) > M_PI / 2 || !(clearance >= 0 && clearance <= 10)) {
-      std::fprintf(stderr, "boomrt tip: --platform must be within +-pi/2 rad and --clearance within 0..10 m\n");
       return kUsageExitCode;
     }
     for (int i = 0; i < N; ++i) {
@@ -192,7 +190,7 @@ struct RunTip {
       j.key("slope_roll_rad").value(roll);
       j.key("slope_pitch_rad").value(pitch);
       j.key("platform_rad").value(platform);
-      j.key("clearance_m").value(clearance);
+      j.key("min_clearance_m").value(clearance);
       write_shape(j, best);
       j.key("meets_warning").value(r.chosen_meets_warning);
       j.key("warning_margin_m").value(sc.warning_margin_m);
@@ -203,8 +201,7 @@ struct RunTip {
       j.key("candidates").value(r.candidates);
       j.key("feasible").value(r.feasible);
       j.end_object();
-      std::printf("%s\n", j.str().c_str());
-      return 0;
+      return print_json("tip", j);
     }
     std::printf("boomrt tip: %s, target (%.3f, %.3f, %.3f) m (payload %.1f kg, roll %.4f rad, pitch %.4f rad)\n",
                 path.c_str(), target.x(), target.y(), target.z(), m.config.boom.payload.mass_kg, roll, pitch);
@@ -221,20 +218,6 @@ struct RunTip {
 
 }  // namespace
 
-int cmd_tip(int argc, char** argv) {
-  Args args;
-  std::string error;
-  if (!args.parse(argc, argv, 2, kOptions, error)) {
-    std::fprintf(stderr, "boomrt tip: %s\n", error.c_str());
-    return kUsageExitCode;
-  }
-  if (args.has("help")) {
-    print_help();
-    return 0;
-  }
-  std::string path;
-  if (!machine_file_arg(args, path)) return config::kConfigExitCode;
-  return with_joint_count(path, RunTip{args, path});
-}
+int cmd_tip(int argc, char** argv) { return run_subcommand<RunTip>("tip", argc, argv, kOptions, print_help); }
 
 }  // namespace boomrt::cli

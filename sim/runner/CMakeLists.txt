@@ -4,5 +4,5 @@
 # files it runs, and settling metrics. Includes no CLI header; the boomrt tool (cli/)
 # links it.
 boomrt_sim_library(sim_runner
-  LINKS boomrt::core boomrt::hal boomrt::machine_file boomrt::plant boomrt::plant_io)
+  LINKS boomrt::core boomrt::hal boomrt::machine_file boomrt::plant boomrt::plant_io nlohmann_json::nlohmann_json)
 target_link_libraries(boomrt_sim_runner PRIVATE PkgConfig::TOMLPP)

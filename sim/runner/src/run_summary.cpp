@@ -285,7 +285,8 @@ void write_files(JsonWriter& j, const SimOptions& o, const RunEnd& end) {
 }  // namespace
 
 template <int N>
-std::string run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, const RunEnd& end) {
+bool run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, const RunEnd& end, std::string& out,
+                      std::string& error) {
   JsonWriter j;
   j.begin_object();
   write_run(j, loop, end);
@@ -298,10 +299,14 @@ std::string run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& 
   write_fault_reactions(j, stats.reactions());
   write_files(j, loop.options(), end);
   j.end_object();
-  return j.str() + "\n";
+  if (!j.finish(out, error)) return false;
+  out += '\n';
+  return true;
 }
 
-template std::string run_summary_json<4>(const ClosedLoop<4>&, const RunStatistics<4>&, const RunEnd&);
-template std::string run_summary_json<5>(const ClosedLoop<5>&, const RunStatistics<5>&, const RunEnd&);
+template bool run_summary_json<4>(const ClosedLoop<4>&, const RunStatistics<4>&, const RunEnd&, std::string&,
+                                  std::string&);
+template bool run_summary_json<5>(const ClosedLoop<5>&, const RunStatistics<5>&, const RunEnd&, std::string&,
+                                  std::string&);
 
 }  // namespace boomrt::cli

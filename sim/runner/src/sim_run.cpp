@@ -40,10 +40,14 @@ int SimRun<N>::run(const std::atomic<bool>* stop) {
   }
   RunEnd end{outcome.interrupted, outcome.wall_s, {}, recorder_.csv_rows(), recorder_.captured_frames()};
   if (o_.plots && !write_sim_plots(loop_.machine(), o_.out_dir, recorder_.csv_path(), recorder_.csv_header(),
-                                   loop_.scenario().name, end.plot_error)) {
+                                   loop_.scenario().name, end.plot_error, stop)) {
     std::fprintf(stderr, "boomrt sim: plots not written: %s\n", end.plot_error.c_str());
   }
-  summary_json_ = run_summary_json(loop_, stats_, end);
+  std::string error;
+  if (!run_summary_json(loop_, stats_, end, summary_json_, error)) {  // a non-finite result is an error
+    std::fprintf(stderr, "boomrt sim: summary.json not written: %s\n", error.c_str());
+    return 1;
+  }
   const std::string path = o_.out_dir + "/summary.json";
   if (!write_file_atomically(path, summary_json_)) {
     std::fprintf(stderr, "boomrt sim: cannot write %s\n", path.c_str());

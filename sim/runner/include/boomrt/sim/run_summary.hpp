@@ -20,11 +20,15 @@ struct RunEnd {
   std::uint64_t captured_frames = 0;  // with --candump
 };
 
-// summary.json's text (with its final newline).
+// summary.json's text (with its final newline) into `out`; false, with the place named
+// in `error`, when a value is not finite (JSON has none, and none is ever printed).
 template <int N>
-std::string run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, const RunEnd& end);
+bool run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, const RunEnd& end, std::string& out,
+                      std::string& error);
 
-extern template std::string run_summary_json<4>(const ClosedLoop<4>&, const RunStatistics<4>&, const RunEnd&);
-extern template std::string run_summary_json<5>(const ClosedLoop<5>&, const RunStatistics<5>&, const RunEnd&);
+extern template bool run_summary_json<4>(const ClosedLoop<4>&, const RunStatistics<4>&, const RunEnd&, std::string&,
+                                         std::string&);
+extern template bool run_summary_json<5>(const ClosedLoop<5>&, const RunStatistics<5>&, const RunEnd&, std::string&,
+                                         std::string&);
 
 }  // namespace boomrt::cli

@@ -2,6 +2,7 @@
 // The figures of a simulation run, drawn from its run.csv by write_plots
 // (run_plots.hpp): joint angles, prismatic joints, applied efforts, the mount's
 // moments and forces, wheel loads, stability margins and the envelope.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,13 @@ namespace boomrt::cli {
 template <int N>
 std::vector<PlotSpec> sim_plot_specs(const LoadedMachine<N>& machine);
 
-// Draws them into `dir` from `csv_file` (its `header`); false with `error` when not.
+// Draws them into `dir` from `csv_file` (its `header`); false with `error` when not
+// (also when `stop` is raised while drawing).
 template <int N>
 bool write_sim_plots(const LoadedMachine<N>& machine, const std::string& dir, const std::string& csv_file,
-                     const std::vector<std::string>& header, const std::string& run_title, std::string& error) {
-  return write_plots(dir, csv_file, header, sim_plot_specs(machine), run_title, error);
+                     const std::vector<std::string>& header, const std::string& run_title, std::string& error,
+                     const std::atomic<bool>* stop = nullptr) {
+  return write_plots(dir, csv_file, header, sim_plot_specs(machine), run_title, error, stop);
 }
 
 extern template std::vector<PlotSpec> sim_plot_specs<4>(const LoadedMachine<4>&);
