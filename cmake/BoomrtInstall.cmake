@@ -6,8 +6,10 @@ include(CMakePackageConfigHelpers)
 
 set(BOOMRT_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/boomrt)
 
-# Exported libraries: boomrt_<part> is boomrt::<part>.
-set(boomrt_exported_parts core version)
+# Exported libraries: boomrt_<part> is boomrt::<part>; core's areas are core_<area>.
+get_property(boomrt_core_area_targets GLOBAL PROPERTY BOOMRT_CORE_AREA_TARGETS)
+string(REPLACE "boomrt_" "" boomrt_exported_parts "${boomrt_core_area_targets}")
+list(APPEND boomrt_exported_parts core version)
 if(NOT BOOMRT_CORE_ONLY)
   list(APPEND boomrt_exported_parts hal machine_file platform allocation_counter plant plant_io)
   set(BOOMRT_HOST_PARTS TRUE)
@@ -25,9 +27,10 @@ foreach(part ${boomrt_exported_parts})
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  # Each library's public headers are its include/ folder.
+  # Each library's public headers are its include/ folder (core's areas share one).
   get_target_property(source_dir ${target} SOURCE_DIR)
-  if(EXISTS ${source_dir}/include)
+  if(EXISTS ${source_dir}/include AND NOT source_dir IN_LIST boomrt_installed_header_dirs)
+    list(APPEND boomrt_installed_header_dirs ${source_dir})
     install(DIRECTORY ${source_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()
 endforeach()

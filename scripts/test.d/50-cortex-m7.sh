@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Cortex-M7 bare-metal build of core/ (preset cortex-m7, arm-none-eabi, MinSizeRel):
-#  1. the core archive: size report (text/data/bss) and a check that no object in it
-#     references the heap, exceptions or RTTI;
+#  1. core's archives (one per area): size report (text/data/bss) and a check that no
+#     object in them references the heap, exceptions or RTTI;
 #  2. the test image toolchains/cortex-m7 (core linked with --gc-sections, newlib-nano):
 #     its size, the same symbol check on the linked ELF, and a run under
 #     qemu-system-arm -M mps2-an500 whose on-target checks must pass;
@@ -17,8 +17,8 @@ fail() { echo "stage: cortex-m7 FAILED: $*"; exit 1; }
 start=$(date +%s)
 cmake --preset cortex-m7 >/dev/null || fail "configure (preset cortex-m7)"
 cmake --build --preset cortex-m7 -j "$BOOMRT_JOBS" || fail "build of core/ (preset cortex-m7)"
-archive=build/cortex-m7/core/libboomrt_core.a
-[ -f "$archive" ] || fail "no $archive"
+archives=(build/cortex-m7/core/libboomrt_core_*.a)
+[ -f "${archives[0]}" ] || fail "no core archive in build/cortex-m7/core"
 
 # Heap, exception and RTTI machinery, defined or referenced anywhere.
 forbidden='(^|[^_[:alnum:]])(malloc|calloc|realloc|free|_malloc_r|_free_r|_sbrk|__cxa_throw|__cxa_allocate_exception|__cxa_begin_catch|__gxx_personality_v0|_Unwind_Resume|__cxa_guard_acquire|__cxa_atexit)([^_[:alnum:]]|$)|operator new|operator delete|typeinfo for'
@@ -32,10 +32,10 @@ check_symbols() {  # FILE
   echo "symbols: $1: no heap, exception or RTTI symbols"
 }
 
-echo "== core archive (per object, then total)"
-arm-none-eabi-size -t "$archive"
-read -r core_text core_data core_bss _ < <(arm-none-eabi-size -t "$archive" | awk '/\(TOTALS\)/ {print $1, $2, $3}')
-check_symbols "$archive"
+echo "== core archives (per object, then total)"
+arm-none-eabi-size -t "${archives[@]}"
+read -r core_text core_data core_bss _ < <(arm-none-eabi-size -t "${archives[@]}" | awk '/\(TOTALS\)/ {print $1, $2, $3}')
+for archive in "${archives[@]}"; do check_symbols "$archive"; done
 
 # The image: same toolchain and build type as the preset.
 img=build/cortex-m7/image

@@ -16,7 +16,7 @@ for t in "${types[@]}"; do
   cmake -S toolchains/cortex-m7 -B "$dir" --toolchain "$root/toolchains/cortex-m7.cmake" \
         -DCMAKE_BUILD_TYPE="$t" >/dev/null
   cmake --build "$dir" -j "${BOOMRT_JOBS:-$(nproc)}" >/dev/null
-  read -r at ad ab _ < <(arm-none-eabi-size -t "$dir/core/libboomrt_core.a" | awk '/\(TOTALS\)/ {print $1, $2, $3}')
+  read -r at ad ab _ < <(arm-none-eabi-size -t "$dir"/core/libboomrt_core_*.a | awk '/\(TOTALS\)/ {print $1, $2, $3}')
   read -r it id ib _ < <(arm-none-eabi-size "$dir/boomrt-m7-image.elf" | awk 'NR == 2 {print $1, $2, $3}')
   stack="$(qemu-system-arm -M mps2-an500 -nographic -monitor none -serial null \
            -semihosting-config enable=on,target=native -kernel "$dir/boomrt-m7-image.elf" 2>&1 |
