@@ -121,7 +121,7 @@ struct RunSim {
     for (const std::string& name : scenarios) {
       LoadedMachine<N> m;
       if (!load_machine<N>(config_path, m)) return config::kConfigExitCode;
-      if (payload_estimation) m.config.control.payload_estimate = *payload_estimation;
+      if (payload_estimation) m.config.control.executive.payload.estimate = *payload_estimation;
       Scenario s;
       std::string error;
       if (is_scenario_file(name)) {
@@ -140,7 +140,7 @@ struct RunSim {
       }
       SimOptions o = base;
       // The law: --controller, else the scenario's, else the machine file's.
-      if (!controller_given) o.controller = m.config.control.law;
+      if (!controller_given) o.controller = m.config.control.executive.controller;
       if (!controller_given && s.controller) parse_controller(*s.controller, o.controller);
       o.out_dir = scenarios.size() > 1 ? base.out_dir + "/" + s.name : base.out_dir;
       std::error_code ec;

@@ -194,6 +194,17 @@ bool positive_per_joint(TomlReader& r, const toml::table& t, int line, const std
   return true;
 }
 
+// The same into a core vector: the core's value stands unless the file states one.
+template <int N>
+bool positive_per_joint(TomlReader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
+                        VecN<double, N>& out) {
+  std::array<double, N> v{};
+  for (int i = 0; i < N; ++i) v[static_cast<std::size_t>(i)] = out[i];
+  if (!positive_per_joint<N>(r, t, line, path, key, v)) return false;
+  for (int i = 0; i < N; ++i) out[i] = v[static_cast<std::size_t>(i)];
+  return true;
+}
+
 bool optional_positive(TomlReader& r, const toml::table& t, int line, const std::string& path, std::string_view key,
                        double& out) {
   return t.get(key) == nullptr || r.positive(t, line, path, key, out);
@@ -235,8 +246,8 @@ bool read_control_estimator(TomlReader& r, const toml::table& control, int contr
   control::ReactionTimes& rt = c.reaction;
   return refuse_tick_keys(r, *t, path, {{"max_rejects", "lost_after"}, {"reacquire_after_missed", "reacquire_after"}}) &&
          r.only_keys(*t, path, {"bandwidth", "max_step", "lost_after", "reacquire_after"}) &&
-         positive_per_joint<N>(r, *t, line, path, "bandwidth", c.estimator_bandwidth) &&
-         positive_per_joint<N>(r, *t, line, path, "max_step", c.estimator_max_step) &&
+         positive_per_joint<N>(r, *t, line, path, "bandwidth", c.executive.estimator.bandwidth_hz) &&
+         positive_per_joint<N>(r, *t, line, path, "max_step", c.executive.estimator.max_step) &&
          optional_seconds(r, *t, line, path, "lost_after", rt.estimator_lost_after_s) &&
          optional_seconds(r, *t, line, path, "reacquire_after", rt.estimator_reacquire_after_s);
 }
@@ -247,8 +258,9 @@ bool read_control_reference(TomlReader& r, const toml::table& control, int contr
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.reference";
-  return r.only_keys(*t, path, {"qd_max", "qdd_max"}) && positive_per_joint<N>(r, *t, line, path, "qd_max", c.qd_max) &&
-         positive_per_joint<N>(r, *t, line, path, "qdd_max", c.qdd_max);
+  control::ReferenceLimits<double, N>& l = c.executive.reference;
+  return r.only_keys(*t, path, {"qd_max", "qdd_max"}) && positive_per_joint<N>(r, *t, line, path, "qd_max", l.qd_max) &&
+         positive_per_joint<N>(r, *t, line, path, "qdd_max", l.qdd_max);
 }
 
 template <int N>
@@ -257,15 +269,16 @@ bool read_control_envelope(TomlReader& r, const toml::table& control, int contro
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.envelope";
+  control::EnvelopeConfig<double>& e = c.executive.envelope;
   if (!r.only_keys(*t, path, {"warning_margin", "limit_margin", "lookahead"})) return false;
-  if (t->get("warning_margin") && !r.number(*t, line, path, "warning_margin", c.warning_margin)) return false;
-  if (t->get("limit_margin") && !r.number(*t, line, path, "limit_margin", c.limit_margin)) return false;
-  if (t->get("lookahead") && !r.non_negative(*t, line, path, "lookahead", c.lookahead)) return false;
-  if (!(c.warning_margin > c.limit_margin)) {
+  if (t->get("warning_margin") && !r.number(*t, line, path, "warning_margin", e.warning_margin)) return false;
+  if (t->get("limit_margin") && !r.number(*t, line, path, "limit_margin", e.limit_margin)) return false;
+  if (t->get("lookahead") && !r.non_negative(*t, line, path, "lookahead", c.executive.envelope_lookahead_s)) return false;
+  if (!(e.warning_margin > e.limit_margin)) {
     const char* key = t->get("warning_margin") ? "warning_margin" : "limit_margin";
     return r.fail(t->get(key), key_path(path, key),
-                  "warning_margin (" + fmt_short(c.warning_margin) + ") must exceed limit_margin (" +
-                      fmt_short(c.limit_margin) +
+                  "warning_margin (" + fmt_short(e.warning_margin) + ") must exceed limit_margin (" +
+                      fmt_short(e.limit_margin) +
                       ")");
   }
   return true;
@@ -277,12 +290,12 @@ bool read_control_supervision(TomlReader& r, const toml::table& control, int con
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.supervision";
+  control::SupervisionConfig<double, N>& s = c.executive.supervision;
   return r.only_keys(*t, path, {"tracking_error_max", "tracking_time", "saturation_time", "hold_time"}) &&
-         positive_per_joint<N>(r, *t, line, path, "tracking_error_max", c.tracking_error_max) &&
-         (t->get("tracking_time") == nullptr || r.positive(*t, line, path, "tracking_time", c.tracking_time)) &&
-         (t->get("saturation_time") == nullptr ||
-          r.positive(*t, line, path, "saturation_time", c.saturation_time)) &&
-         (t->get("hold_time") == nullptr || r.positive(*t, line, path, "hold_time", c.supervision_hold_time));
+         positive_per_joint<N>(r, *t, line, path, "tracking_error_max", s.tracking_error_max) &&
+         optional_positive(r, *t, line, path, "tracking_time", s.tracking_time_s) &&
+         optional_positive(r, *t, line, path, "saturation_time", s.saturation_time_s) &&
+         optional_positive(r, *t, line, path, "hold_time", c.reaction.supervision_hold_s);
 }
 
 template <int N>
@@ -291,32 +304,34 @@ bool read_control_payload(TomlReader& r, const toml::table& control, int control
   if (t == nullptr) return true;
   const int line = toml_line(*t);
   const std::string path = "control.payload";
+  control::PayloadBeliefConfig<double>& b = c.executive.payload;
+  control::PayloadEstimatorConfig<double, N>& e = c.executive.payload_estimator;
+  control::PayloadTimes& times = c.payload_times;
   if (!(r.only_keys(*t, path, {"estimate", "hold_until_weighed", "rated_kg", "overload_factor", "effort_sigma", "memory", "min_data_time",
                                "rest_qd_max", "rest_qdd_max", "estimate_offset"}) &&
-        r.boolean(*t, path, "estimate", c.payload_estimate) &&
-        r.boolean(*t, path, "hold_until_weighed", c.payload_hold_until_weighed) &&
-        r.boolean(*t, path, "estimate_offset", c.payload_estimate_offset) &&
-        (t->get("rated_kg") == nullptr || r.non_negative(*t, line, path, "rated_kg", c.payload_rated_kg)) &&
-        (t->get("overload_factor") == nullptr ||
-         r.positive(*t, line, path, "overload_factor", c.payload_overload_factor)) &&
+        r.boolean(*t, path, "estimate", b.estimate) &&
+        r.boolean(*t, path, "hold_until_weighed", b.hold_until_weighed) &&
+        r.boolean(*t, path, "estimate_offset", e.estimate_offset_x) &&
+        (t->get("rated_kg") == nullptr || r.non_negative(*t, line, path, "rated_kg", b.rated_kg)) &&
+        optional_positive(r, *t, line, path, "overload_factor", b.overload_factor) &&
         positive_per_joint<N>(r, *t, line, path, "effort_sigma", c.payload_effort_sigma) &&
-        optional_positive(r, *t, line, path, "memory", c.payload_memory) &&
-        optional_positive(r, *t, line, path, "min_data_time", c.payload_min_data_time) &&
-        positive_per_joint<N>(r, *t, line, path, "rest_qd_max", c.payload_rest_qd_max) &&
-        positive_per_joint<N>(r, *t, line, path, "rest_qdd_max", c.payload_rest_qdd_max))) {
+        optional_positive(r, *t, line, path, "memory", times.memory_s) &&
+        optional_positive(r, *t, line, path, "min_data_time", times.min_data_time_s) &&
+        positive_per_joint<N>(r, *t, line, path, "rest_qd_max", e.qd_max) &&
+        positive_per_joint<N>(r, *t, line, path, "rest_qdd_max", e.qdd_max))) {
     return false;
   }
-  if (c.payload_overload_factor < 1) {
+  if (b.overload_factor < 1) {
     return r.fail(t->get("overload_factor"), key_path(path, "overload_factor"),
-                  "must be at least 1 (got " + fmt_short(c.payload_overload_factor) + ")");
+                  "must be at least 1 (got " + fmt_short(b.overload_factor) + ")");
   }
   // The estimate must be able to become valid: min_data_time below the memory's
   // saturation (the forgotten data sum to at most memory / 0.01 s samples).
-  if (!(c.payload_min_data_time < c.payload_memory)) {
+  if (!(times.min_data_time_s < times.memory_s)) {
     const char* key = t->get("min_data_time") ? "min_data_time" : "memory";
     return r.fail(t->get(key), key_path(path, key),
-                  "min_data_time (" + fmt_short(c.payload_min_data_time) + " s) must be below memory (" +
-                      fmt_short(c.payload_memory) + " s)");
+                  "min_data_time (" + fmt_short(times.min_data_time_s) + " s) must be below memory (" +
+                      fmt_short(times.memory_s) + " s)");
   }
   return true;
 }
@@ -395,11 +410,12 @@ bool read_control(TomlReader& r, const toml::table& root, MachineConfig<N>& cfg)
                                    "supervision", "payload"})) {
     return false;
   }
-  if (!r.boolean(*t, "control", "compensate_truck_lean", control.compensate_truck_lean)) return false;
+  ecu::ExecutiveConfig<double, N>& e = control.executive;
+  if (!r.boolean(*t, "control", "compensate_truck_lean", e.compensate_truck_lean)) return false;
   if (const toml::node* law = t->get("law")) {
     std::string name;
     if (!r.string(*t, line, "control", "law", name)) return false;
-    if (!ecu::controller_kind_from(name.c_str(), control.law)) {
+    if (!ecu::controller_kind_from(name.c_str(), e.controller)) {
       return r.fail(law, "control.law",
                     "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"" + name + "\"");
     }
@@ -416,12 +432,12 @@ bool read_control(TomlReader& r, const toml::table& root, MachineConfig<N>& cfg)
     }
   }
   // Reference rate limits default by joint type.
-  for (std::size_t k = 0; k < static_cast<std::size_t>(N); ++k) {
-    const bool prismatic = cfg.boom.joints[k].type == JointType::kPrismatic;
-    control.qd_max[k] = prismatic ? 0.2 : 0.5;
-    control.qdd_max[k] = prismatic ? 0.4 : 1.0;
+  for (int i = 0; i < N; ++i) {
+    const JointType type = cfg.boom.joints[static_cast<std::size_t>(i)].type;
+    e.reference.qd_max[i] = ecu::default_qd_max<double>(type);
+    e.reference.qdd_max[i] = ecu::default_qdd_max<double>(type);
   }
-  return positive_per_joint<N>(r, *t, line, "control", "effort_max", control.effort_max) &&
+  return positive_per_joint<N>(r, *t, line, "control", "effort_max", e.effort_max) &&
          optional_positive(r, *t, line, "control", "ct_natural_frequency", control.ct_natural_frequency) &&
          read_control_estimator<N>(r, *t, line, control) && read_control_reference<N>(r, *t, line, control) &&
          read_control_envelope<N>(r, *t, line, control) && read_control_fault<N>(r, *t, line, control) &&

@@ -6,5 +6,5 @@ file(GLOB BOOMRT_PLANT_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(boomrt_plant_io STATIC ${BOOMRT_PLANT_IO_SOURCES})
 add_library(boomrt::plant_io ALIAS boomrt_plant_io)
 target_include_directories(boomrt_plant_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(boomrt_plant_io PUBLIC boomrt::core)
+target_link_libraries(boomrt_plant_io PUBLIC boomrt::core boomrt::plant)  # the plant's ActuatorCommand
 boomrt_strict(boomrt_plant_io)

@@ -68,7 +68,7 @@ struct RigN {
     EXPECT_TRUE(config::build_model_from(cfg, boom, err)) << err.to_string();
     // The rig's boom side sends positions only, no JointEfforts: nothing to weigh the
     // payload with (the payload tests close that loop: tests/sim, executive_test).
-    cfg.control.payload_estimate = false;
+    cfg.control.executive.payload.estimate = false;
     truck::TruckField f;
     EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);
     ecfg = config::executive_config_from(cfg, boom, kDt);

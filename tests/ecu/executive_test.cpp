@@ -8,6 +8,7 @@
 #include <string>
 
 #include "alloc_counter.hpp"
+#include "boomrt/ecu/actuator_mode_wire.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 #include "closed_loop_plant.hpp"
@@ -60,7 +61,7 @@ struct Rig {
     in.q_measured = plant.measured();
     in.fresh = sensors ? control::all_joints<5>() : 0U;
     ASSERT_EQ(exec.step(in, out), ecu::ExecutiveStatus::kOk);
-    plant.step(out.command.effort, out.mode, kDt);
+    plant.step(out.command.effort, ecu::to_wire(out.mode), kDt);  // the plant reads the wire
     now_us += 1000;
     in.reset_request = false;
     in.overrun = false;
@@ -161,7 +162,7 @@ TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
   EXPECT_EQ(rig.out.fault.state, control::SystemState::kHold);
   EXPECT_LE(ticks, static_cast<int>(fc.stale_after_ticks) + 1);
   // HOLD never servos on extrapolated state: the load-holding valves hold the boom.
-  EXPECT_EQ(rig.out.mode, can::CommandMode::kHold);
+  EXPECT_EQ(rig.out.mode, control::ActuatorMode::kHold);
   const VecN<double, 5> held = rig.plant.q;
   ticks = 0;
   while (rig.out.fault.state == control::SystemState::kHold && ticks < 10000) {
@@ -172,7 +173,7 @@ TEST(Executive, StaleInputHoldsThenFaultsAndResetRecovers) {
   EXPECT_EQ(rig.out.fault.cause, control::FaultCause::kInputStale);
   EXPECT_LE(ticks, static_cast<int>(fc.hold_max_ticks) + 1);
   EXPECT_LT((rig.plant.q - held).cwiseAbs().maxCoeff(), 0.01) << "the boom was held, not driven";
-  EXPECT_EQ(rig.out.mode, can::CommandMode::kHold);
+  EXPECT_EQ(rig.out.mode, control::ActuatorMode::kHold);
   // Latched: fresh input alone does not clear it; a reset with fresh input does.
   for (int k = 0; k < 50; ++k) rig.tick();
   EXPECT_EQ(rig.out.fault.state, control::SystemState::kFault);
@@ -342,7 +343,7 @@ TEST(Executive, StartUpWithoutSensorsFaultsAfterTheTimeoutWithoutActuating) {
   for (std::uint32_t k = 0; k < timeout + 2 && rig.out.fault.state != control::SystemState::kFault; ++k) {
     rig.tick(false);
     if (rig.out.fault.state == control::SystemState::kInit) {
-      ASSERT_EQ(rig.out.mode, can::CommandMode::kDisabled);
+      ASSERT_EQ(rig.out.mode, control::ActuatorMode::kDisabled);
       ASSERT_EQ(rig.out.command.effort.cwiseAbs().maxCoeff(), 0.0);
     }
   }
@@ -482,7 +483,7 @@ struct PayloadRig : Rig {
     in.efforts_fresh = sample;
     if (sample) {
       Data<double, 5> d;
-      in.effort_measured = out.mode == can::CommandMode::kEffort
+      in.effort_measured = out.mode == control::ActuatorMode::kEffort
                                ? VecN<double, 5>(out.command.effort)
                                : gravity_torques(truth, d, plant.q);
     }
@@ -506,7 +507,7 @@ TEST(Executive, WeighsTheBoomOnItsValvesBeforeItMovesThenCompensatesTheTrueLoad)
       rig.tick_with_efforts();
       if (rig.out.payload.unweighed) {
         ++held_ticks;
-        EXPECT_EQ(rig.out.mode, can::CommandMode::kHold);
+        EXPECT_EQ(rig.out.mode, control::ActuatorMode::kHold);
         EXPECT_EQ(rig.out.envelope.reason, control::EnvelopeReason::kPayloadUnknown);
         EXPECT_EQ(rig.plant.q, start) << "the boom waits on its valves";
       }
@@ -572,7 +573,7 @@ TEST(Executive, HoldAndFaultSendModeHoldWithZeroEfforts) {
     ASSERT_TRUE(st == control::SystemState::kHold || st == control::SystemState::kFault);
     hold_ticks += st == control::SystemState::kHold ? 1 : 0;
     fault_ticks += st == control::SystemState::kFault ? 1 : 0;
-    ASSERT_EQ(rig.out.mode, can::CommandMode::kHold) << "tick " << k;
+    ASSERT_EQ(rig.out.mode, control::ActuatorMode::kHold) << "tick " << k;
     ASSERT_EQ(rig.out.command.effort, (VecN<double, 5>::Zero())) << "tick " << k;
   }
   EXPECT_GT(hold_ticks, 0);
@@ -583,10 +584,10 @@ TEST(Executive, StepWithoutAnAcceptedConfigurationReturnsNotConfiguredAndTheSafe
   ecu::Executive<double, 5> never;
   ecu::TickInput<double, 5> in;
   ecu::TickOutput<double, 5> out;
-  out.mode = can::CommandMode::kEffort;
+  out.mode = control::ActuatorMode::kEffort;
   out.command.effort.setConstant(1234.0);
   EXPECT_EQ(never.step(in, out), ecu::ExecutiveStatus::kNotConfigured);
-  EXPECT_EQ(out.mode, can::CommandMode::kDisabled);
+  EXPECT_EQ(out.mode, control::ActuatorMode::kDisabled);
   EXPECT_EQ(out.command.effort, (VecN<double, 5>::Zero()));
   EXPECT_STREQ(ecu::to_string(ecu::ExecutiveStatus::kNotConfigured), "not configured");
 
@@ -596,9 +597,9 @@ TEST(Executive, StepWithoutAnAcceptedConfigurationReturnsNotConfiguredAndTheSafe
   ecu::ExecutiveConfig<double, 5> bad = rig.ecfg;
   bad.dt_s = 0.0;
   EXPECT_EQ(rig.exec.configure(rig.boom, rig.truck, bad), ecu::ExecutiveConfigError::kBadDt);
-  rig.out.mode = can::CommandMode::kEffort;
+  rig.out.mode = control::ActuatorMode::kEffort;
   EXPECT_EQ(rig.exec.step(rig.in, rig.out), ecu::ExecutiveStatus::kNotConfigured);
-  EXPECT_EQ(rig.out.mode, can::CommandMode::kDisabled);
+  EXPECT_EQ(rig.out.mode, control::ActuatorMode::kDisabled);
   EXPECT_EQ(rig.exec.configure(rig.boom, rig.truck, rig.ecfg), ecu::ExecutiveConfigError::kOk);
   EXPECT_EQ(rig.exec.step(rig.in, rig.out), ecu::ExecutiveStatus::kOk);
 }

@@ -9,7 +9,7 @@
 namespace boomrt::test {
 namespace {
 
-void run(benchmark::State& state, const sim::PlantConfig& config, can::CommandMode mode) {
+void run(benchmark::State& state, const sim::PlantConfig& config, sim::ActuatorMode mode) {
   const Model<double, 5> boom = boom_model();
   Plant5 plant;
   if (plant.configure(boom, truck_model(), {}, config) != sim::PlantStatus::kOk) {
@@ -35,10 +35,10 @@ void run(benchmark::State& state, const sim::PlantConfig& config, can::CommandMo
                          static_cast<double>(plant.counters().periods + 1));
 }
 
-void BM_plant_rk4_auto(benchmark::State& s) { run(s, fixed_step(), can::CommandMode::kEffort); }
-void BM_plant_rk4_4substeps(benchmark::State& s) { run(s, fixed_step(4), can::CommandMode::kEffort); }
-void BM_plant_dormand_prince(benchmark::State& s) { run(s, dormand_prince(), can::CommandMode::kEffort); }
-void BM_plant_rk4_hold(benchmark::State& s) { run(s, fixed_step(), can::CommandMode::kHold); }
+void BM_plant_rk4_auto(benchmark::State& s) { run(s, fixed_step(), sim::ActuatorMode::kEffort); }
+void BM_plant_rk4_4substeps(benchmark::State& s) { run(s, fixed_step(4), sim::ActuatorMode::kEffort); }
+void BM_plant_dormand_prince(benchmark::State& s) { run(s, dormand_prince(), sim::ActuatorMode::kEffort); }
+void BM_plant_rk4_hold(benchmark::State& s) { run(s, fixed_step(), sim::ActuatorMode::kHold); }
 BENCHMARK(BM_plant_rk4_auto);
 BENCHMARK(BM_plant_rk4_4substeps);
 BENCHMARK(BM_plant_dormand_prince);

@@ -12,7 +12,7 @@
 namespace boomrt::test {
 namespace {
 
-using can::CommandMode;
+using sim::ActuatorMode;
 using sim::PlantStatus;
 
 // PD with constant gravity feed-forward toward a set point: the boom swings under
@@ -32,7 +32,7 @@ SwingRun run_swing(const sim::PlantConfig& config, double duration_s) {
   const int periods = static_cast<int>(std::lround(duration_s / config.control_period_s));
   for (int k = 0; k < periods; ++k) {
     const sim::PlantSample<5>& s = plant.sample();
-    EXPECT_EQ(plant.advance(pd.effort(boom, s.q, s.qd), CommandMode::kEffort), PlantStatus::kOk);
+    EXPECT_EQ(plant.advance(pd.effort(boom, s.q, s.qd), ActuatorMode::kEffort), PlantStatus::kOk);
   }
   EXPECT_EQ(plant.counters().joint_limit_hits, 0u);
   return {plant.sample().q, plant.sample().qd, plant.sample().wheel_loads, plant.counters()};
@@ -122,7 +122,7 @@ TEST(PlantConfig, BadConfigRefused) {
     EXPECT_EQ(plant.config_error(), c.field) << sim::plant_config_field_name(c.field);
     plant.reset(Q5::Zero());
     EXPECT_EQ(plant.status(), PlantStatus::kBadConfig);
-    EXPECT_EQ(plant.advance(Q5::Zero(), CommandMode::kEffort), PlantStatus::kBadConfig);
+    EXPECT_EQ(plant.advance(Q5::Zero(), ActuatorMode::kEffort), PlantStatus::kBadConfig);
   }
   Plant5 plant;
   truck::StabilityThresholds<double> thr;
@@ -142,7 +142,7 @@ TEST(PlantConfig, BadConfigRefused) {
   EXPECT_EQ(plant.config_error(), sim::PlantConfigField::kGravityMismatch);
   // Before any configure: nothing runs.
   Plant5 fresh;
-  EXPECT_EQ(fresh.advance(Q5::Zero(), CommandMode::kEffort), PlantStatus::kBadConfig);
+  EXPECT_EQ(fresh.advance(Q5::Zero(), ActuatorMode::kEffort), PlantStatus::kBadConfig);
   // A good configure after a bad one works.
   EXPECT_EQ(plant.configure(boom, truck, {}, {}), PlantStatus::kOk);
   EXPECT_EQ(plant.config_error(), sim::PlantConfigField::kNone);
@@ -155,13 +155,13 @@ TEST(PlantInputs, NonFiniteEffortRejectedAndCounted) {
   const sim::PlantState<5> before = plant.state();
   Q5 bad = Q5::Zero();
   bad[2] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(plant.advance(bad, CommandMode::kEffort), PlantStatus::kNonFinite);
+  EXPECT_EQ(plant.advance(bad, ActuatorMode::kEffort), PlantStatus::kNonFinite);
   EXPECT_EQ(plant.counters().rejected_inputs, 1u);
   EXPECT_EQ(plant.counters().periods, 0u);
   EXPECT_EQ(plant.state(), before);
   // In hold the efforts are ignored, so they may be anything.
-  EXPECT_EQ(plant.advance(bad, CommandMode::kHold), PlantStatus::kOk);
-  EXPECT_EQ(plant.advance(Q5::Zero(), static_cast<CommandMode>(7)), PlantStatus::kNonFinite);
+  EXPECT_EQ(plant.advance(bad, ActuatorMode::kHold), PlantStatus::kOk);
+  EXPECT_EQ(plant.advance(Q5::Zero(), static_cast<ActuatorMode>(7)), PlantStatus::kNonFinite);
   EXPECT_EQ(plant.counters().rejected_inputs, 2u);
   // A boom that cannot stand: no equilibrium at reset.
   Plant5 heavy;
@@ -176,8 +176,8 @@ TEST(PlantRealTime, AdvanceDoesNotAllocate) {
     ASSERT_EQ(plant.configure(boom_model(), truck_model(), {}, c), PlantStatus::kOk);
     plant.reset(pose(0, 8, 0, 0.0, 0));
     AllocationScope scope;
-    for (int k = 0; k < 300; ++k) plant.advance(Q5(500, 0, 0, 0, 0), CommandMode::kEffort);
-    for (int k = 0; k < 10; ++k) plant.advance(Q5::Zero(), CommandMode::kHold);
+    for (int k = 0; k < 300; ++k) plant.advance(Q5(500, 0, 0, 0, 0), ActuatorMode::kEffort);
+    for (int k = 0; k < 10; ++k) plant.advance(Q5::Zero(), ActuatorMode::kHold);
     EXPECT_EQ(scope.allocations(), 0u);
     EXPECT_GE(plant.counters().joint_limit_hits, 1u);  // the stop path ran too
   }

@@ -13,7 +13,7 @@ namespace boomrt::test {
 namespace {
 
 using sim::PlantStatus;
-using can::CommandMode;
+using sim::ActuatorMode;
 
 // Reciprocity: the boom's joint force per unit body acceleration and the body's
 // generalised force per unit joint acceleration are transposes (and the body block
@@ -59,7 +59,7 @@ TEST(PlantEnergy, ConservedWithUndampedTruckAndFreeJoints) {
     const double e0 = plant.total_energy_J();
     double worst = 0;
     for (int k = 0; k < 2000; ++k) {
-      ASSERT_EQ(plant.advance(Q5::Zero(), CommandMode::kEffort), PlantStatus::kOk);
+      ASSERT_EQ(plant.advance(Q5::Zero(), ActuatorMode::kEffort), PlantStatus::kOk);
       worst = std::max(worst, std::fabs(plant.total_energy_J() - e0));
     }
     drift[r] = worst;
@@ -93,7 +93,7 @@ TEST(PlantStatics, LockedBoomSettlesToQuasiStaticEquilibrium) {
   y.segment<14>(10).setZero();
   plant.set_state(y);
   // The roll mode with the boom out is slow (about 0.8 Hz) and lightly damped: 30 s.
-  for (int k = 0; k < 30000; ++k) ASSERT_EQ(plant.advance(Q5::Zero(), CommandMode::kHold), PlantStatus::kOk);
+  for (int k = 0; k < 30000; ++k) ASSERT_EQ(plant.advance(Q5::Zero(), ActuatorMode::kHold), PlantStatus::kOk);
   const sim::PlantSample<5>& s = plant.sample();
   EXPECT_EQ(s.q, q);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -122,7 +122,7 @@ TEST(PlantStatics, LockedBoomSettlesToQuasiStaticEquilibrium) {
   // At rest the centre of pressure of the loads is the one the wrench requires.
   EXPECT_NEAR(s.cop_margin_m, s.stability.cop_margin_m, 1e-3);
   EXPECT_FALSE(s.stability.tip_over);
-  EXPECT_EQ(s.mode, CommandMode::kHold);
+  EXPECT_EQ(s.mode, ActuatorMode::kHold);
 }
 
 // (e) At rest the ground carries the whole weight: truck + boom + payload, normal
@@ -139,7 +139,7 @@ TEST(PlantStatics, GroundLoadEqualsTotalWeightAtRest) {
     plant.reset(pose(45, 40, 10, 0.5, 30));
     const double weight_N = total_kg * 9.80665 * std::cos(slope);
     EXPECT_NEAR(plant.sample().wheel_loads.total_N, weight_N, 1e-9 * weight_N);
-    for (int k = 0; k < 500; ++k) plant.advance(Q5::Zero(), CommandMode::kHold);
+    for (int k = 0; k < 500; ++k) plant.advance(Q5::Zero(), ActuatorMode::kHold);
     EXPECT_NEAR(plant.sample().wheel_loads.total_N, weight_N, 1e-9 * weight_N);
     EXPECT_LT(plant.sample().truck.heave_rate_mps, 1e-12);
   }
@@ -178,7 +178,7 @@ TEST(PlantCoupling, VeryHeavyTruckGivesFixedBaseDynamics) {
     SwingController law{swing_target()};
     for (int k = 0; k < 1000; ++k) {
       const sim::PlantSample<5>& s = plant.sample();
-      ASSERT_EQ(plant.advance(law.effort(boom, s.q, s.qd), CommandMode::kEffort), PlantStatus::kOk);
+      ASSERT_EQ(plant.advance(law.effort(boom, s.q, s.qd), ActuatorMode::kEffort), PlantStatus::kOk);
     }
     diff[r] = (plant.sample().q - q).cwiseAbs().maxCoeff();
     EXPECT_EQ(plant.counters().joint_limit_hits, 0u);
@@ -209,7 +209,7 @@ TEST_P(PlantStops, HardStopCountedWithoutPenetration) {
   double energy_before_hit = 0, energy_after_hit = 0;
   for (int k = 0; k < 1500; ++k) {
     const double e_prev = plant.total_energy_J();
-    ASSERT_EQ(plant.advance(effort, CommandMode::kEffort), PlantStatus::kOk);
+    ASSERT_EQ(plant.advance(effort, ActuatorMode::kEffort), PlantStatus::kOk);
     const sim::PlantSample<5>& s = plant.sample();
     for (int j = 0; j < 5; ++j) {
       ASSERT_GE(s.q[j], boom.q_min[static_cast<std::size_t>(j)]) << "joint " << j << " at period " << k;
@@ -249,13 +249,13 @@ TEST(PlantLocks, HoldFreezesJointsWhileTruckMoves) {
   const Q5 q0 = pose(0, 30, 10, 0.3, 20);
   plant.reset(q0);
   const Q5 push(20000, 0, 0, 0, 0);  // slew the turntable hard, then lock it
-  for (int k = 0; k < 200; ++k) plant.advance(push, CommandMode::kEffort);
+  for (int k = 0; k < 200; ++k) plant.advance(push, ActuatorMode::kEffort);
   EXPECT_GT(plant.sample().qd[0], 0.1);
   const Q5 q_lock = plant.sample().q;
   EXPECT_EQ(plant.counters().lock_events, 0u);
   double roll_min = 1, roll_max = -1;
   for (int k = 0; k < 500; ++k) {
-    ASSERT_EQ(plant.advance(push, CommandMode::kHold), PlantStatus::kOk);
+    ASSERT_EQ(plant.advance(push, ActuatorMode::kHold), PlantStatus::kOk);
     EXPECT_EQ(plant.sample().q, q_lock);
     EXPECT_EQ(plant.sample().qd, Q5::Zero());
     roll_min = std::min(roll_min, plant.sample().truck.roll_rad);
@@ -263,7 +263,7 @@ TEST(PlantLocks, HoldFreezesJointsWhileTruckMoves) {
   }
   EXPECT_EQ(plant.counters().lock_events, 1u);
   EXPECT_GT(roll_max - roll_min, 1e-4);  // the truck rocked after the sudden stop
-  for (int k = 0; k < 10; ++k) plant.advance(push, CommandMode::kDisabled);
+  for (int k = 0; k < 10; ++k) plant.advance(push, ActuatorMode::kDisabled);
   EXPECT_EQ(plant.counters().lock_events, 1u);  // kHold -> kDisabled: still locked
 }
 
@@ -277,12 +277,12 @@ TEST(PlantLocks, HoldIgnoresTheEffortsItIsSent) {
   for (Plant5* p : {&sent_efforts, &sent_zero}) {
     ASSERT_EQ(p->configure(boom, truck_model(), {}, fixed_step()), PlantStatus::kOk);
     p->reset(pose(0, 30, 10, 0.3, 20));
-    for (int k = 0; k < 100; ++k) p->advance(Q5(20000, 5000, 0, 0, 0), CommandMode::kEffort);
+    for (int k = 0; k < 100; ++k) p->advance(Q5(20000, 5000, 0, 0, 0), ActuatorMode::kEffort);
   }
   const Q5 large(150000, -150000, 90000, -40000, 20000);
   for (int k = 0; k < 300; ++k) {
-    ASSERT_EQ(sent_efforts.advance(large, CommandMode::kHold), PlantStatus::kOk);
-    ASSERT_EQ(sent_zero.advance(Q5::Zero(), CommandMode::kHold), PlantStatus::kOk);
+    ASSERT_EQ(sent_efforts.advance(large, ActuatorMode::kHold), PlantStatus::kOk);
+    ASSERT_EQ(sent_zero.advance(Q5::Zero(), ActuatorMode::kHold), PlantStatus::kOk);
     ASSERT_EQ(sent_efforts.sample().q, sent_zero.sample().q) << "step " << k;
     ASSERT_EQ(sent_efforts.sample().truck.roll_rad, sent_zero.sample().truck.roll_rad) << "step " << k;
     ASSERT_EQ(sent_efforts.sample().truck.pitch_rad, sent_zero.sample().truck.pitch_rad) << "step " << k;
@@ -320,7 +320,7 @@ TEST(PlantEnergy, FourJointBoomConservesEnergy) {
   const double e0 = plant.total_energy_J();
   double worst = 0;
   for (int k = 0; k < 1000; ++k) {
-    ASSERT_EQ(plant.advance(VecN<double, 4>::Zero(), can::CommandMode::kEffort), sim::PlantStatus::kOk);
+    ASSERT_EQ(plant.advance(VecN<double, 4>::Zero(), sim::ActuatorMode::kEffort), sim::PlantStatus::kOk);
     worst = std::max(worst, std::fabs(plant.total_energy_J() - e0));
   }
   EXPECT_GT(std::fabs(plant.sample().q[1] - q0[1]), 0.3);  // the boom fell

@@ -10,6 +10,9 @@ if(TARGET boomrt::plant_io)
   boomrt_add_gtest(test_plant_io_tilt
     SOURCES test_tilt_sensor_node.cpp
     LIBS boomrt::plant_io)
+  boomrt_add_gtest(test_plant_io_actuator_mode_wire
+    SOURCES test_actuator_mode_wire.cpp
+    LIBS boomrt::plant_io)
 endif()
 # Against core's whole EcuNode; the machine from config/f450_boom.toml.
 if(TARGET boomrt::plant_io AND TARGET boomrt::machine_file)

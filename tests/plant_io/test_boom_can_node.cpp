@@ -18,6 +18,7 @@ namespace {
 using namespace boomrt;
 using can::CanAddressing;
 using can::CommandMode;
+using sim::ActuatorMode;
 using can::E2EStatus;
 using sim::BoomCanNode;
 using sim::FaultKind;
@@ -233,7 +234,7 @@ TEST_F(BoomNodeVsEcu, CommandFloodComesFromAForeignSourceOnTheCommandId) {
   }
   EXPECT_EQ(ecu.counters().foreign_source, 7U);
   EXPECT_EQ(node.counters().command_foreign_source, 7U);
-  EXPECT_EQ(node.command(1000).mode, CommandMode::kHold) << "never driven by the flood";
+  EXPECT_EQ(node.command(1000).mode, ActuatorMode::kHold) << "never driven by the flood";
   node.flood_frames(3000, tx);
   EXPECT_EQ(tx.count, 0U) << "after the window";
   EXPECT_EQ(node.counters().flood_frames_sent, 7U);
@@ -296,22 +297,22 @@ class EcuToBoom : public ::testing::Test {
 };
 
 TEST_F(EcuToBoom, CommandsFromCoreEncoderAreDecodedAndTimeOutToHold) {
-  EXPECT_EQ(node.command(0).mode, CommandMode::kHold) << "no command yet";
+  EXPECT_EQ(node.command(0).mode, ActuatorMode::kHold) << "no command yet";
   const auto frames = command_frames(effort(12345.6), 0);
   node.receive(frames[0], 1000);
   node.receive(frames[1], 1000);
-  EXPECT_EQ(node.command(1000).mode, CommandMode::kHold) << "incomplete sample not taken";
+  EXPECT_EQ(node.command(1000).mode, ActuatorMode::kHold) << "incomplete sample not taken";
   node.receive(frames[2], 1000);
   const auto c = node.command(1000);
-  ASSERT_EQ(c.mode, CommandMode::kEffort);
+  ASSERT_EQ(c.mode, ActuatorMode::kEffort);
   const auto want = effort(12345.6).effort_Nm_or_N;
   for (std::size_t j = 0; j < 5; ++j) EXPECT_NEAR(c.effort_Nm_or_N[j], want[j], 0.05 + 1e-9) << j;
   EXPECT_EQ(node.counters().command_samples, 1U);
   EXPECT_EQ(node.counters().command_frames_ok, 3U);
   // Valid until 1000 + 20000 us, then the actuators hold.
-  EXPECT_EQ(node.command(20999).mode, CommandMode::kEffort);
+  EXPECT_EQ(node.command(20999).mode, ActuatorMode::kEffort);
   const auto held = node.command(21000);
-  EXPECT_EQ(held.mode, CommandMode::kHold);
+  EXPECT_EQ(held.mode, ActuatorMode::kHold);
   for (double e : held.effort_Nm_or_N) EXPECT_EQ(e, 0.0);
   // publish() records the entry into timeout once, and every period in it.
   Node::TxFrames tx;
@@ -320,7 +321,7 @@ TEST_F(EcuToBoom, CommandsFromCoreEncoderAreDecodedAndTimeOutToHold) {
   EXPECT_EQ(node.counters().command_timeout_periods, 4U);  // 21, 22, 23, 24 ms
   // A new command lifts the hold.
   for (const auto& f : command_frames(effort(1.0), 1)) node.receive(f, 25000);
-  EXPECT_EQ(node.command(25000).mode, CommandMode::kEffort);
+  EXPECT_EQ(node.command(25000).mode, ActuatorMode::kEffort);
   node.publish(25000, Vec5::Zero(), tx);
   EXPECT_FALSE(node.command_timed_out(25000));
 }
@@ -329,7 +330,7 @@ TEST_F(EcuToBoom, StartupWithoutEcuHoldsAndCountsOneTimeout) {
   Node::TxFrames tx;
   for (std::uint64_t t = 0; t < 50000; t += 1000) {
     node.publish(t, Vec5::Zero(), tx);
-    EXPECT_EQ(node.command(t).mode, CommandMode::kHold);
+    EXPECT_EQ(node.command(t).mode, ActuatorMode::kHold);
   }
   EXPECT_EQ(node.counters().command_timeouts, 1U);
   EXPECT_EQ(node.counters().command_timeout_periods, 30U);  // from 20 ms on
@@ -337,7 +338,7 @@ TEST_F(EcuToBoom, StartupWithoutEcuHoldsAndCountsOneTimeout) {
 
 TEST_F(EcuToBoom, CorruptForeignRepeatedAndOutOfRangeCommandsAreRejectedAndCounted) {
   for (const auto& f : command_frames(effort(100.0), 3)) node.receive(f, 1000);
-  ASSERT_EQ(node.command(1000).mode, CommandMode::kEffort);
+  ASSERT_EQ(node.command(1000).mode, ActuatorMode::kEffort);
 
   // A CRC bit flipped in every frame of the next sample.
   auto bad = command_frames(effort(999.0), 4);

@@ -21,7 +21,7 @@
 namespace {
 
 using namespace boomrt;
-using can::CommandMode;
+using sim::ActuatorMode;
 using control::SystemState;
 using sim::FaultKind;
 using Vec5 = VecN<double, 5>;
@@ -42,7 +42,7 @@ struct Wire {
   Vec5 q = Vec5::Zero();
   std::uint64_t now_us = 0;
   // What the boom's actuators got at the last period, and the ECU's state then.
-  can::JointCommands<double, 5> applied;
+  sim::ActuatorCommand<5> applied;
   SystemState state = SystemState::kInit;
 
   Wire() {
@@ -111,7 +111,7 @@ TEST(BoomNodeWithEcu, ChainCarriesPositionsCommandsAndTelemetry) {
   EXPECT_EQ(w.run_until(300000, SystemState::kRun), (init_ticks - 1) * kPeriod_us);
   ASSERT_EQ(w.state, SystemState::kRun);
   // The boom applies exactly what the ECU commanded this tick (to the wire's 0.1 N m).
-  ASSERT_EQ(w.applied.mode, CommandMode::kEffort);
+  ASSERT_EQ(w.applied.mode, ActuatorMode::kEffort);
   double max_effort = 0;
   for (int i = 0; i < 5; ++i) {
     EXPECT_NEAR(w.applied.effort_Nm_or_N[static_cast<std::size_t>(i)], w.ecu.output().command.effort[i], 0.05 + 1e-9);
@@ -217,7 +217,7 @@ TEST(BoomNodeWithEcu, AngleJumpPassesE2EAndTheEstimatorRejectsIt) {
   // Rejected max_consecutive_rejects times in a row: joint lost -> FAULT, latched.
   EXPECT_EQ(w.state, SystemState::kFault);
   EXPECT_EQ(w.ecu.output().fault.cause, control::FaultCause::kEstimatorLost);
-  EXPECT_EQ(w.applied.mode, CommandMode::kHold) << "FAULT: load-holding valves";
+  EXPECT_EQ(w.applied.mode, ActuatorMode::kHold) << "FAULT: load-holding valves";
   w.run_until(400000, SystemState::kRun);
   EXPECT_EQ(w.state, SystemState::kFault) << "latched until a reset";
 }
@@ -234,12 +234,12 @@ TEST(BoomNodeWithEcu, EcuStallAndBusDownTimeTheBoomOutToHold) {
       const std::uint64_t t = w.now_us;
       w.period();
       if (t < kStart + kCommandTimeout_us - kPeriod_us) {
-        ASSERT_EQ(w.applied.mode, CommandMode::kEffort) << sim::to_string(kind) << " at " << t;
-      } else if (hold_at == ~std::uint64_t{0} && w.applied.mode == CommandMode::kHold) {
+        ASSERT_EQ(w.applied.mode, ActuatorMode::kEffort) << sim::to_string(kind) << " at " << t;
+      } else if (hold_at == ~std::uint64_t{0} && w.applied.mode == ActuatorMode::kHold) {
         hold_at = t;
       }
       if (t >= kStart + kCommandTimeout_us - kPeriod_us) {
-        ASSERT_EQ(w.applied.mode, CommandMode::kHold) << "never a stale command, at " << t;
+        ASSERT_EQ(w.applied.mode, ActuatorMode::kHold) << "never a stale command, at " << t;
       }
     }
     // Last command at kStart - 1 ms; held command_timeout_us later.
@@ -249,18 +249,18 @@ TEST(BoomNodeWithEcu, EcuStallAndBusDownTimeTheBoomOutToHold) {
     if (kind == FaultKind::kBusDown) {
       // The ECU kept ticking behind the dead bus: its counter ran on 50 samples,
       // delta 51 mod 15 = 6 is a wrong sequence, and the boom holds one more period.
-      EXPECT_EQ(w.applied.mode, CommandMode::kHold);
+      EXPECT_EQ(w.applied.mode, ActuatorMode::kHold);
       EXPECT_EQ(w.node.counters().command_wrong_sequence, 3U);
       w.period();
       // The ECU went to HOLD behind the dead bus (valves: kHold) and needs
       // recover_valid_ticks fresh samples back in RUN before it drives again.
-      for (std::uint32_t k = 0; k < w.ecfg.fault.recover_valid_ticks && w.applied.mode != CommandMode::kEffort; ++k) {
-        EXPECT_EQ(w.applied.mode, CommandMode::kHold) << "HOLD holds on the valves";
+      for (std::uint32_t k = 0; k < w.ecfg.fault.recover_valid_ticks && w.applied.mode != ActuatorMode::kEffort; ++k) {
+        EXPECT_EQ(w.applied.mode, ActuatorMode::kHold) << "HOLD holds on the valves";
         w.period();
       }
     }
     // A stalled ECU resumes its sequence where it stopped: taken at once.
-    EXPECT_EQ(w.applied.mode, CommandMode::kEffort) << sim::to_string(kind);
+    EXPECT_EQ(w.applied.mode, ActuatorMode::kEffort) << sim::to_string(kind);
   }
 }
 
@@ -272,13 +272,13 @@ TEST(BoomNodeWithEcu, StartupWithoutSensorsFaultsAtTheStartupTimeout) {
   while (w.now_us < (timeout + 100) * kPeriod_us) {
     const std::uint64_t t = w.now_us;
     w.period();
-    ASSERT_NE(w.applied.mode, CommandMode::kEffort) << "never driven without sensors, at " << t;
+    ASSERT_NE(w.applied.mode, ActuatorMode::kEffort) << "never driven without sensors, at " << t;
     if (w.state == SystemState::kFault && fault_at == ~std::uint64_t{0}) fault_at = t;
   }
   // Tick 1 at 0 ms: INIT faults on tick startup_timeout_ticks.
   EXPECT_EQ(fault_at, (timeout - 1) * kPeriod_us);
   EXPECT_EQ(w.ecu.output().fault.cause, control::FaultCause::kStartupTimeout);
-  EXPECT_EQ(w.applied.mode, CommandMode::kHold);
+  EXPECT_EQ(w.applied.mode, ActuatorMode::kHold);
   EXPECT_EQ(w.node.telemetry().controller_status.value.mode, can::ControllerMode::kFault);
   EXPECT_EQ(w.node.counters().position_samples_sent, 0U);
 }

@@ -72,7 +72,7 @@ struct Rig {
       error = err.to_string();
       return false;
     }
-    cfg.control.payload_estimate = false;  // the rig's boom side sends no JointEfforts
+    cfg.control.executive.payload.estimate = false;  // the rig's boom side sends no JointEfforts
     truck::TruckField field = truck::TruckField::kNone;
     if (truck::build_truck(cfg.truck, truck_model, &field) != truck::BuildStatus::kOk) {
       error = truck::truck_field_key(field);

@@ -1,11 +1,8 @@
-// The executive for the shipped booms: the default 5-joint boom in double and float,
-// the paper's 4-joint boom in double.
+// The executive for the shipped booms (executive.hpp declares them extern).
 #include "boomrt/ecu/executive.hpp"
 
 namespace boomrt::ecu {
 
-template class Executive<double, 5>;
-template class Executive<double, 4>;
-template class Executive<float, 5>;
+BOOMRT_SHIPPED_EXECUTIVES()
 
 }  // namespace boomrt::ecu

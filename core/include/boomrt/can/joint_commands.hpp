@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 
+#include "boomrt/can/joint_pairs.hpp"
 #include "boomrt/can/message_codec.hpp"
 
 namespace boomrt::can {
@@ -45,12 +46,7 @@ struct JointCommandsMessage {
       st = EncodeStatus::kSaturated;
     }
     put_raw(d, kMode, mode);
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;
-      st = worst(st, put_physical(d, kEffort[slot], v.effort_Nm_or_N[j]));
-    }
-    return st;
+    return worst(st, put_joint_pair(d, k, kEffort, v.effort_Nm_or_N));
   }
 
   static void unpack(const Payload& d, unsigned k, Value& v, bool& out_of_range) {
@@ -61,11 +57,7 @@ struct JointCommandsMessage {
     } else {
       v.mode = static_cast<CommandMode>(mode);
     }
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;
-      v.effort_Nm_or_N[j] = get_physical<S>(d, kEffort[slot], out_of_range);
-    }
+    get_joint_pair(d, k, kEffort, v.effort_Nm_or_N, out_of_range);
   }
 };
 

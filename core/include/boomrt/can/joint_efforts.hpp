@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 
+#include "boomrt/can/joint_pairs.hpp"
 #include "boomrt/can/message_codec.hpp"
 
 namespace boomrt::can {
@@ -39,21 +40,11 @@ struct JointEffortsMessage {
   };
 
   static EncodeStatus pack(const Value& v, unsigned k, Payload& d) {
-    EncodeStatus st = EncodeStatus::kOk;
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;  // last frame of an odd count: slot stays 0
-      st = worst(st, put_physical(d, kEffort[slot], v.effort_Nm_or_N[j]));
-    }
-    return st;
+    return put_joint_pair(d, k, kEffort, v.effort_Nm_or_N);
   }
 
   static void unpack(const Payload& d, unsigned k, Value& v, bool& out_of_range) {
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;
-      v.effort_Nm_or_N[j] = get_physical<S>(d, kEffort[slot], out_of_range);
-    }
+    get_joint_pair(d, k, kEffort, v.effort_Nm_or_N, out_of_range);
   }
 };
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 
+#include "boomrt/can/joint_pairs.hpp"
 #include "boomrt/can/message_codec.hpp"
 
 namespace boomrt::can {
@@ -29,21 +30,11 @@ struct JointPositionsMessage {
   };
 
   static EncodeStatus pack(const Value& v, unsigned k, Payload& d) {
-    EncodeStatus st = EncodeStatus::kOk;
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;  // last frame of an odd count: slot stays 0
-      st = worst(st, put_physical(d, kPosition[slot], v.position_rad_or_m[j]));
-    }
-    return st;
+    return put_joint_pair(d, k, kPosition, v.position_rad_or_m);
   }
 
   static void unpack(const Payload& d, unsigned k, Value& v, bool& out_of_range) {
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = k * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;
-      v.position_rad_or_m[j] = get_physical<S>(d, kPosition[slot], out_of_range);
-    }
+    get_joint_pair(d, k, kPosition, v.position_rad_or_m, out_of_range);
   }
 };
 

@@ -102,3 +102,6 @@ constexpr MessageKind message_kind(std::uint8_t group_extension) {
 }
 
 }  // namespace boomrt::can
+
+// Last: the shipped instantiations, declared extern, need the whole set above.
+#include "boomrt/can/shipped_messages.hpp"

@@ -166,4 +166,13 @@ class RxDispatcher {
   MessageSlot<typename Set::Payload> payload_{};
 };
 
+// The shipped booms' dispatchers; src/can defines them (EXTERN empty).
+#define BOOMRT_SHIPPED_RX_DISPATCHERS(EXTERN)  \
+  EXTERN template class RxDispatcher<double, 4>; \
+  EXTERN template class RxDispatcher<double, 5>; \
+  EXTERN template class RxDispatcher<float, 4>;  \
+  EXTERN template class RxDispatcher<float, 5>;
+
+BOOMRT_SHIPPED_RX_DISPATCHERS(extern)
+
 }  // namespace boomrt::can

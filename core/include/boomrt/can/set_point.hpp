@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 
+#include "boomrt/can/joint_pairs.hpp"
 #include "boomrt/can/message_codec.hpp"
 
 namespace boomrt::can {
@@ -44,13 +45,7 @@ struct SetPointMessage {
       put_raw(d, kSequence, v.sequence);
       return put_physical(d, kMoveTime, v.move_time_s);
     }
-    EncodeStatus st = EncodeStatus::kOk;
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = (k - 1) * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;  // last frame of an odd count: slot stays 0
-      st = worst(st, put_physical(d, kPosition[slot], v.position_rad_or_m[j]));
-    }
-    return st;
+    return put_joint_pair(d, k - 1, kPosition, v.position_rad_or_m);
   }
 
   static void unpack(const Payload& d, unsigned k, Value& v, bool& out_of_range) {
@@ -60,11 +55,7 @@ struct SetPointMessage {
       v.move_time_s = get_physical<S>(d, kMoveTime, out_of_range);
       return;
     }
-    for (unsigned slot = 0; slot < kJointsPerFrame; ++slot) {
-      const unsigned j = (k - 1) * kJointsPerFrame + slot;
-      if (j >= static_cast<unsigned>(N)) break;
-      v.position_rad_or_m[j] = get_physical<S>(d, kPosition[slot], out_of_range);
-    }
+    get_joint_pair(d, k - 1, kPosition, v.position_rad_or_m, out_of_range);
   }
 };
 

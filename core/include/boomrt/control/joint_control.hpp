@@ -30,6 +30,9 @@ struct PdGains {
   VecN<S, N> kd = VecN<S, N>::Zero();
 };
 
+// The computed-torque error dynamics' natural frequency [rad/s] when none is stated.
+constexpr double kDefaultComputedTorqueWn = 6.0;
+
 // Acceleration gains of computed-torque control.
 template <typename S, int N>
 struct ComputedTorqueGains {

@@ -23,6 +23,7 @@ struct ReactionTimes {
   double input_max_age_s = 0.0;       // a sample this old still counts as fresh (0: this tick's)
   double estimator_lost_after_s = 0.05;      // refusing samples this long without one accepted -> lost
   double estimator_reacquire_after_s = 0.005;  // no sample this long: the next one re-seeds
+  double supervision_hold_s = 0.2;    // a supervision HOLD this long -> FAULT
 };
 
 // Ticks that cover `duration_s` at period `dt_s`: at least 1, rounded up (a reaction
@@ -47,6 +48,7 @@ void apply_reaction_times(const ReactionTimes& r, double dt_s, FaultConfig& f, E
   f.overrun_limit = r.overrun_limit;
   const double age_periods = std::floor(r.input_max_age_s / dt_s + 1e-9);
   f.input_max_age_ticks = age_periods > 4.0e9 ? 4000000000U : 1U + static_cast<std::uint32_t>(age_periods);
+  f.supervision_hold_ticks = ticks_covering(r.supervision_hold_s, dt_s);
   e.max_consecutive_rejects = ticks_covering(r.estimator_lost_after_s, dt_s);
   e.reacquire_after_missed = ticks_covering(r.estimator_reacquire_after_s, dt_s);
 }

@@ -91,6 +91,8 @@ class Supervisor {
   const SupervisionCounters& counters() const { return counters_; }
 
  private:
+  // In S, not control::ticks_covering: that widens a float's time and period to double
+  // and rounds some up a tick (0.017 s at 1 ms: 18, not 17); in double both agree.
   static std::uint32_t ticks(S seconds, S dt_s) {
     const S n = std::ceil(seconds / dt_s - S(1e-9));
     return n < S(1) ? 1U : (n > S(4.0e9) ? 4000000000U : static_cast<std::uint32_t>(n));

@@ -31,6 +31,7 @@
 #include "boomrt/can/message_tx.hpp"
 #include "boomrt/can/rx_dispatcher.hpp"
 #include "boomrt/can/tilt_sensor_receiver.hpp"
+#include "boomrt/ecu/actuator_mode_wire.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/ecu/tick_path.hpp"
 #include "boomrt/ecu/transition_log.hpp"
@@ -244,7 +245,7 @@ class EcuNode {
     set_point_refused_ = new_set_point ? refused : (set_point_refused_ || refused);
 
     // Every tick: the joint commands.
-    commands_.mode = out_.mode;
+    commands_.mode = to_wire(out_.mode);
     for (int i = 0; i < N; ++i) commands_.effort_Nm_or_N[static_cast<std::size_t>(i)] = out_.command.effort[i];
     send(commands_tx_, commands_, tx);
 
@@ -396,5 +397,13 @@ class EcuNode {
   EcuNodeCounters counters_{};
   Transitions transitions_{};
 };
+
+// The ECU node for the shipped booms: the default 5-joint boom in double and float, the
+// paper's 4-joint boom in double. src/ecu defines them (EXTERN empty); every other user
+// links that code, so the no-heap symbol check on the core archive reads what runs.
+#define BOOMRT_ECU_NODE_INSTANTIATION(EXTERN, S, N) EXTERN template class EcuNode<S, N>;
+#define BOOMRT_SHIPPED_ECU_NODES(EXTERN) BOOMRT_FOR_EACH_SHIPPED_BOOM(BOOMRT_ECU_NODE_INSTANTIATION, EXTERN)
+
+BOOMRT_SHIPPED_ECU_NODES(extern)
 
 }  // namespace boomrt::ecu

@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "boomrt/control/actuator_mode.hpp"
+#include "boomrt/control/control.hpp"
 #include "boomrt/control/default_gains.hpp"
 #include "boomrt/control/effort_saturation.hpp"
 #include "boomrt/control/envelope_protection.hpp"
@@ -29,7 +31,6 @@
 #include "boomrt/control/reference_generator.hpp"
 #include "boomrt/ecu/tick_path.hpp"
 #include "boomrt/control/supervision.hpp"
-#include "boomrt/can/joint_commands.hpp"
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/dynamics/model_payload.hpp"
 #include "boomrt/truck/truck.hpp"
@@ -72,7 +73,8 @@ struct ExecutiveConfig {
   S dt_s = S(0.001);
   ControllerKind controller = ControllerKind::kPdGravity;
   control::PdGains<S, N> pd{};
-  control::ComputedTorqueGains<S, N> computed_torque = control::ComputedTorqueGains<S, N>::critically_damped(S(6));
+  control::ComputedTorqueGains<S, N> computed_torque =
+      control::ComputedTorqueGains<S, N>::critically_damped(S(control::kDefaultComputedTorqueWn));
   VecN<S, N> effort_max = VecN<S, N>::Constant(S(2.0e5));  // [N m] or [N]
   control::EstimatorConfig<S, N> estimator{};
   control::ReferenceLimits<S, N> reference{};
@@ -94,25 +96,43 @@ struct ExecutiveConfig {
   bool compensate_truck_lean = true;
 };
 
+// The reference's rate limits for a joint type when none are stated: 0.5 rad/s and
+// 1 rad/s^2 (0.2 m/s and 0.4 m/s^2 for prismatic joints).
+template <typename S>
+constexpr S default_qd_max(JointType t) {
+  return t == JointType::kPrismatic ? S(0.2) : S(0.5);
+}
+template <typename S>
+constexpr S default_qdd_max(JointType t) {
+  return t == JointType::kPrismatic ? S(0.4) : S(1);
+}
+
+// The joints' end stops of `boom` into the estimator and the reference.
+template <typename S, int N>
+void apply_joint_limits(const Model<S, N>& boom, ExecutiveConfig<S, N>& c) {
+  for (int i = 0; i < N; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    c.estimator.q_min[i] = boom.q_min[k];
+    c.estimator.q_max[i] = boom.q_max[k];
+    c.reference.q_min[i] = boom.q_min[k];
+    c.reference.q_max[i] = boom.q_max[k];
+  }
+}
+
 // A configuration for `boom` with the given PD gains: reference limits from the
-// joint limits, with rate limits of 0.5 rad/s and 1 rad/s^2 (0.2 m/s and 0.4 m/s^2
-// for prismatic joints); everything else at its default.
+// joint limits, with the joint type's default rate limits; everything else at its default.
 template <typename S, int N, std::size_t M>
 ExecutiveConfig<S, N> executive_config_for(const Model<S, N>& boom, const std::array<S, M>& kp,
                                            const std::array<S, M>& kd) {
   static_assert(M == static_cast<std::size_t>(N), "one gain per joint");
   ExecutiveConfig<S, N> c;
+  apply_joint_limits(boom, c);
   for (int i = 0; i < N; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const bool prismatic = boom.type[k] == JointType::kPrismatic;
     c.pd.kp[i] = kp[k];
     c.pd.kd[i] = kd[k];
-    c.estimator.q_min[i] = boom.q_min[k];
-    c.estimator.q_max[i] = boom.q_max[k];
-    c.reference.q_min[i] = boom.q_min[k];
-    c.reference.q_max[i] = boom.q_max[k];
-    c.reference.qd_max[i] = prismatic ? S(0.2) : S(0.5);
-    c.reference.qdd_max[i] = prismatic ? S(0.4) : S(1);
+    c.reference.qd_max[i] = default_qd_max<S>(boom.type[k]);
+    c.reference.qdd_max[i] = default_qdd_max<S>(boom.type[k]);
   }
   return c;
 }
@@ -202,7 +222,7 @@ struct ExecutiveCounters {
 template <typename S, int N>
 struct TickOutput {
   control::EffortCommand<S, N> command{};     // to the actuators (effort after saturation)
-  can::CommandMode mode = can::CommandMode::kDisabled;
+  control::ActuatorMode mode = control::ActuatorMode::kDisabled;
   control::FaultOutput fault{};
   control::EstimatorReport estimator{};
   control::JointState<S, N> estimate{};
@@ -279,7 +299,7 @@ class Executive {
     truck_data_ = truck::TruckData<S>{};
     seed_truck_ = true;
     pending_fault_ = control::FaultCause::kNone;
-    last_mode_ = can::CommandMode::kDisabled;
+    last_mode_ = control::ActuatorMode::kDisabled;
     resume_pending_ = false;
     supervisor_.reset();
     last_reference_q_.setZero();
@@ -305,8 +325,8 @@ class Executive {
     // 1. Joint state.
     // Joints held by their valves over the last period (the previous tick's command
     // was not kEffort) are predicted at rest.
-    const control::JointMask held = last_mode_ == can::CommandMode::kEffort ? control::JointMask{0}
-                                                                            : control::all_joints<N>();
+    const control::JointMask held =
+        last_mode_ == control::ActuatorMode::kEffort ? control::JointMask{0} : control::all_joints<N>();
     const std::uint32_t reacquired_before = estimator_.counters().reacquired;
     out.estimator = estimator_.step(in.q_measured, in.fresh, dt, in.skipped_ticks, held);
     TickPaths paths = 0;
@@ -503,21 +523,21 @@ class Executive {
         // a payload heavier than believed.
         effort = out.payload.unweighed ? VecN<S, N>(VecN<S, N>::Zero()) : tracking;
         paths |= out.payload.unweighed ? tick_path::kWeighingHold : TickPaths{0};
-        out.mode = out.payload.unweighed ? can::CommandMode::kHold : can::CommandMode::kEffort;
+        out.mode = out.payload.unweighed ? control::ActuatorMode::kHold : control::ActuatorMode::kEffort;
         break;
       case control::Actuation::kHoldPosition:
         // Input stale: no servoing on a state the estimator can only extrapolate (it
         // would drive the boom by stale data). kHold: the load-holding valves lock the
         // joints and the actuators ignore efforts, so none is sent (docs/can.md).
-        out.mode = can::CommandMode::kHold;
+        out.mode = control::ActuatorMode::kHold;
         break;
       case control::Actuation::kSafe:
         // The same command as above: valves locked, zero efforts.
-        out.mode = can::CommandMode::kHold;
+        out.mode = control::ActuatorMode::kHold;
         break;
       case control::Actuation::kNone:
       default:
-        out.mode = can::CommandMode::kDisabled;
+        out.mode = control::ActuatorMode::kDisabled;
         break;
     }
     out.command = control::saturate_effort(effort, config_.effort_max, effort_counters_);
@@ -525,7 +545,7 @@ class Executive {
       ++counters_.non_finite_commands;
       pending_fault_ = control::FaultCause::kNonFiniteCommand;
       out.command.effort.setZero();
-      out.mode = can::CommandMode::kHold;
+      out.mode = control::ActuatorMode::kHold;
     }
     last_mode_ = out.mode;
     last_reference_q_ = out.reference.q;
@@ -588,7 +608,7 @@ class Executive {
   truck::TruckData<S> truck_data_{};
   std::uint32_t last_set_point_seq_ = 0;
   control::FaultCause pending_fault_ = control::FaultCause::kNone;
-  can::CommandMode last_mode_ = can::CommandMode::kDisabled;  // the previous tick's command
+  control::ActuatorMode last_mode_ = control::ActuatorMode::kDisabled;  // the previous tick's command
   VecN<S, N> resume_target_ = VecN<S, N>::Zero();  // the move a HOLD interrupted
   S resume_remaining_s_ = S(0);
   bool resume_pending_ = false;
@@ -600,5 +620,13 @@ class Executive {
   bool seed_truck_ = true;
   ExecutiveCounters counters_{};
 };
+
+// The executive for the shipped booms: the default 5-joint boom in double and float, the
+// paper's 4-joint boom in double. src/ecu defines them (EXTERN empty); every other user
+// links that code, so the no-heap symbol check on the core archive reads what runs.
+#define BOOMRT_EXECUTIVE_INSTANTIATION(EXTERN, S, N) EXTERN template class Executive<S, N>;
+#define BOOMRT_SHIPPED_EXECUTIVES(EXTERN) BOOMRT_FOR_EACH_SHIPPED_BOOM(BOOMRT_EXECUTIVE_INSTANTIATION, EXTERN)
+
+BOOMRT_SHIPPED_EXECUTIVES(extern)
 
 }  // namespace boomrt::ecu

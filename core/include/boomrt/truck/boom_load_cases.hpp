@@ -130,5 +130,24 @@ A92Result<S> a92_stability_check(const ModelParams<S, N>& boom_params, S rated_p
   return r;
 }
 
+// The helpers for the default 5-joint boom in double and float; src/truck defines them
+// (EXTERN empty), every other user links that code.
+#define BOOMRT_BOOM_CASES_INSTANTIATIONS(EXTERN, S, N)                                               \
+  EXTERN template Wrench<S> held_boom_cg_wrench<S, N>(const Model<S, N>&, Data<S, N>&,               \
+                                                      const VecN<S, N>&, const Vec3<S>&);            \
+  EXTERN template StabilityCheck<S> check_boom_poses<S, N, 16>(                                      \
+             const Model<S, N>&, Data<S, N>&, const TruckModel<S>&, const PoseGrid<S, N, 16>&,       \
+             const Vec3<S>*, std::size_t, const StabilityThresholds<S>&);                            \
+  EXTERN template A92Result<S> a92_stability_check<S, N, 16>(const ModelParams<S, N>&, S,            \
+                                                             const TruckModel<S>&,                   \
+                                                             const PoseGrid<S, N, 16>&, std::size_t, \
+                                                             const StabilityThresholds<S>&);
+
+#define BOOMRT_SHIPPED_BOOM_CASES(EXTERN)                \
+  BOOMRT_BOOM_CASES_INSTANTIATIONS(EXTERN, double, 5) \
+  BOOMRT_BOOM_CASES_INSTANTIATIONS(EXTERN, float, 5)
+
+BOOMRT_SHIPPED_BOOM_CASES(extern)
+
 }  // namespace truck
 }  // namespace boomrt

@@ -5,9 +5,9 @@
 // never falls back to a default unnoticed.
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <string>
 
+#include "boomrt/control/payload_times.hpp"
 #include "boomrt/control/reaction_times.hpp"
 #include "boomrt/dynamics/model.hpp"
 #include "boomrt/ecu/executive.hpp"
@@ -17,58 +17,30 @@
 
 namespace boomrt::config {
 
-template <int N>
-constexpr std::array<double, N> filled(double v) {
-  std::array<double, N> a{};
-  for (auto& x : a) x = v;
-  return a;
-}
-
-// [control] and its optional sub-tables; every key but kp and kd is optional, with
-// the defaults below (docs/control.md). Units: rad or m per joint type.
+// [control] and its optional sub-tables, read into the core's own configuration so
+// every default is the core's (docs/control.md); only kp and kd are required. What the
+// file states in other units than the executive keeps (seconds for tick counts and the
+// estimator's memory, a natural frequency for the computed-torque gains, a sigma that
+// defaults from effort_max) waits here for the loop's period: executive_config_from.
+// Units: rad or m per joint type.
 template <int N>
 struct ControlSection {
-  ecu::ControllerKind law = ecu::ControllerKind::kPdGravity;  // law = "pd" | "pd-gravity" | "computed-torque"
+  // law, effort_max, compensate_truck_lean, [control.estimator] bandwidth / max_step,
+  // [control.reference] (the joint type's rates where none stated), [control.envelope]
+  // with lookahead, [control.supervision] bounds and times, [control.payload] switches,
+  // capacity and motion gate. Joint limits, gains and the period are set from the
+  // model, kp / kd and the loop by executive_config_from.
+  ecu::ExecutiveConfig<double, N> executive{};
   std::array<double, N> kp{};
   std::array<double, N> kd{};
-  std::array<double, N> effort_max = filled<N>(2.0e5);  // [N m] or [N]
-  double ct_natural_frequency = 6.0;         // computed torque: error dynamics wn [rad/s], zeta = 1
-  bool compensate_truck_lean = true;         // gravity compensation along slope + estimated lean
-  // [control.estimator]
-  std::array<double, N> estimator_bandwidth = filled<N>(20.0);  // [Hz]
-  std::array<double, N> estimator_max_step = filled<N>(0.05);   // largest plausible innovation
-  // [control.reference]; 0 = the joint type's default: 0.5 rad/s, 1 rad/s^2
-  // (0.2 m/s, 0.4 m/s^2 prismatic)
-  std::array<double, N> qd_max{};
-  std::array<double, N> qdd_max{};
-  // [control.envelope], centre-of-pressure margins [m] and the prediction horizon [s]
-  double warning_margin = 0.30;
-  double limit_margin = 0.10;
-  double lookahead = 0.5;
-  // [control.fault] and [control.estimator] lost_after / reacquire_after, in seconds:
-  // ticks only once the executive is configured for its period.
+  double ct_natural_frequency = control::kDefaultComputedTorqueWn;  // error dynamics wn [rad/s], zeta = 1
+  // [control.fault], [control.estimator] lost_after / reacquire_after and
+  // [control.supervision] hold_time, in seconds.
   control::ReactionTimes reaction{};
-  // [control.supervision]: a joint off its reference by more than tracking_error_max
-  // [rad] or [m] for tracking_time [s], or an effort at its limit for saturation_time
-  // [s], holds the boom and latches a FAULT hold_time [s] later. No bound: tracking is
-  // not supervised.
-  std::array<double, N> tracking_error_max = filled<N>(std::numeric_limits<double>::infinity());
-  double tracking_time = 0.5;
-  double saturation_time = 1.0;
-  double supervision_hold_time = 0.2;
-  // [control.payload]: the payload estimator and the rated-capacity check
-  // (docs/control.md, "Payload belief"). effort_sigma 0 = the default sensor's:
-  // 0.35 % of effort_max (0.25 % of a transducer whose full scale is 1.4 x effort_max).
-  bool payload_estimate = false;  // absent: [boom.payload] believed (a boom without effort sensors)
-  bool payload_hold_until_weighed = true;
-  double payload_rated_kg = 0;           // 0: no rated capacity stated
-  double payload_overload_factor = 1.2;
-  std::array<double, N> payload_effort_sigma{};  // [N m] or [N], 1 sigma per sample
-  double payload_memory = 2.0;           // [s] forgetting time constant
-  double payload_min_data_time = 0.5;    // [s] of data (forgetting counted) before valid
-  std::array<double, N> payload_rest_qd_max = filled<N>(0.05);   // [rad/s] or [m/s] motion gate
-  std::array<double, N> payload_rest_qdd_max = filled<N>(0.2);   // [rad/s^2] or [m/s^2]
-  bool payload_estimate_offset = false;  // also the offset along tool x, where observable
+  control::PayloadTimes payload_times{};  // [control.payload] memory, min_data_time [s]
+  // [control.payload] effort_sigma [N m] or [N], 1 sigma per sample; 0 = the default
+  // sensor's: 0.35 % of effort_max (0.25 % of a transducer whose full scale is 1.4 x effort_max).
+  std::array<double, N> payload_effort_sigma{};
 };
 
 // [sensors.tilt]: the chassis tilt sensor (J1939 SSI2, docs/can.md). Every key is

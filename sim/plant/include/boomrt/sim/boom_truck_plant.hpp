@@ -21,7 +21,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "boomrt/can/joint_commands.hpp"
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/sim/coupled_dynamics.hpp"
 #include "boomrt/sim/dormand_prince.hpp"
@@ -51,7 +50,7 @@ class BoomTruckPlant {
   void reset(const VecN<double, N>& q0);
   // One control period with the command held. mode kEffort applies `effort`;
   // kHold and kDisabled lock every joint while the truck still moves.
-  PlantStatus advance(const VecN<double, N>& effort, can::CommandMode mode);
+  PlantStatus advance(const VecN<double, N>& effort, ActuatorMode mode);
 
   const PlantSample<N>& sample() const { return sample_; }
   const PlantCounters& counters() const { return counters_; }
@@ -100,7 +99,7 @@ class BoomTruckPlant {
   StopFlags<N> stops_{};
   Flags hold_{};
   VecN<double, N> effort_ = VecN<double, N>::Zero();  // the effort acting this period
-  can::CommandMode mode_ = can::CommandMode::kDisabled;
+  ActuatorMode mode_ = ActuatorMode::kDisabled;
   bool locked_ = true;
   std::uint64_t period_index_ = 0;
 
@@ -260,7 +259,7 @@ void BoomTruckPlant<N>::reset(const VecN<double, N>& q0) {
   }
   set_truck_state<N>(y_, ts);
   effort_.setZero();
-  mode_ = can::CommandMode::kDisabled;
+  mode_ = ActuatorMode::kDisabled;
   locked_ = true;
   hold_.fill(true);
   period_index_ = 0;
@@ -449,13 +448,13 @@ bool BoomTruckPlant<N>::enforce_stops() {
 }
 
 template <int N>
-PlantStatus BoomTruckPlant<N>::advance(const VecN<double, N>& effort, can::CommandMode mode) {
+PlantStatus BoomTruckPlant<N>::advance(const VecN<double, N>& effort, ActuatorMode mode) {
   if (!ready_) {
     status_ = PlantStatus::kBadConfig;
     return status_;
   }
-  const bool mode_known = static_cast<std::uint8_t>(mode) <= can::kCommandModeMax;
-  if (!mode_known || (mode == can::CommandMode::kEffort && !effort.allFinite())) {
+  const bool mode_known = static_cast<std::uint8_t>(mode) <= static_cast<std::uint8_t>(ActuatorMode::kHold);
+  if (!mode_known || (mode == ActuatorMode::kEffort && !effort.allFinite())) {
     ++counters_.rejected_inputs;
     status_ = PlantStatus::kNonFinite;
     return status_;
@@ -463,7 +462,7 @@ PlantStatus BoomTruckPlant<N>::advance(const VecN<double, N>& effort, can::Comma
   rebind();
   const State before = y_;
   const StopFlags<N> stops_before = stops_;
-  const bool locked = mode != can::CommandMode::kEffort;
+  const bool locked = mode != ActuatorMode::kEffort;
   mode_ = mode;
   if (locked) {
     effort_.setZero();  // valves closed: commanded efforts do nothing

@@ -2,8 +2,8 @@
 // Configuration, status, counters and the per-period sample of the boom-on-truck plant.
 #include <cstdint>
 
-#include "boomrt/can/joint_commands.hpp"
 #include "boomrt/dynamics/types.hpp"
+#include "boomrt/sim/actuator_command.hpp"
 #include "boomrt/truck/stability.hpp"
 #include "boomrt/truck/state.hpp"
 
@@ -78,7 +78,7 @@ struct PlantSample {
   // What acted on the joints: the commanded effort plus any stop or valve reaction
   // (in kHold/kDisabled the holding forces of the locked joints).
   VecN<double, N> effort_applied = VecN<double, N>::Zero();
-  can::CommandMode mode = can::CommandMode::kDisabled;
+  ActuatorMode mode = ActuatorMode::kDisabled;
   Wrench<double> mount_wrench{};  // boom on truck, frame 0 axes, about frame 0's origin
   Wrench<double> cg_wrench{};     // boom on truck, truck axes, about the sprung CG
   truck::TruckState<double> truck{};

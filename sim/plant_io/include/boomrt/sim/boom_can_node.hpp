@@ -84,7 +84,7 @@ class BoomCanNode {
 
   // The actuators' command: the last complete, E2E-valid JointCommands, or mode kHold
   // with zero efforts when none arrived within command_timeout_us.
-  can::JointCommands<double, N> command(std::uint64_t now_us) const;
+  ActuatorCommand<N> command(std::uint64_t now_us) const;
   bool command_timed_out(std::uint64_t now_us) const;
 
   const EcuTelemetry& telemetry() const { return telemetry_; }

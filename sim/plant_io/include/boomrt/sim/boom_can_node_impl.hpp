@@ -291,13 +291,13 @@ bool BoomCanNode<N>::command_timed_out(std::uint64_t now_us) const {
 }
 
 template <int N>
-can::JointCommands<double, N> BoomCanNode<N>::command(std::uint64_t now_us) const {
+ActuatorCommand<N> BoomCanNode<N>::command(std::uint64_t now_us) const {
   if (!commands_.has_value() || command_timed_out(now_us)) {
-    can::JointCommands<double, N> hold;
-    hold.mode = can::CommandMode::kHold;  // load-holding valves lock; efforts ignored
+    ActuatorCommand<N> hold;
+    hold.mode = ActuatorMode::kHold;  // load-holding valves lock; efforts ignored
     return hold;
   }
-  return commands_.value();
+  return commands_.command();
 }
 
 template <int N>

@@ -3,7 +3,8 @@
 // assembler, and the last complete command. Stricter than core's MessageSlot, because
 // this value moves the boom: a frame with a field out of its range (a broken or
 // foreign sender) drops the whole sample, and a sample whose frames disagree on the
-// mode is not taken. Fixed size, no heap.
+// mode is not taken. The complete command is kept in the plant's terms (the mode mapped
+// from the wire's; a mode the plant does not know is out of range). Fixed size, no heap.
 #include <array>
 #include <cstdint>
 
@@ -11,6 +12,7 @@
 #include "boomrt/can/joint_commands.hpp"
 #include "boomrt/can/message_codec.hpp"
 #include "boomrt/can/sample_assembler.hpp"
+#include "boomrt/sim/actuator_mode_wire.hpp"
 #include "boomrt/sim/boom_node_counters.hpp"
 
 namespace boomrt::sim {
@@ -31,7 +33,7 @@ class CommandReceiver {
     }
     assembler_.reset();
     staging_ = Value{};
-    value_ = Value{};
+    command_ = ActuatorCommand<N>{};
     value_time_us_ = 0;
     has_value_ = false;
   }
@@ -88,7 +90,13 @@ class CommandReceiver {
         return false;
       }
     }
-    value_ = staging_;
+    ActuatorMode mode = ActuatorMode::kDisabled;
+    if (!from_wire(staging_.mode, mode)) {  // the decoder refuses these first; never taken
+      ++c.command_out_of_range;
+      return false;
+    }
+    command_.mode = mode;
+    command_.effort_Nm_or_N = staging_.effort_Nm_or_N;
     value_time_us_ = now_us;
     has_value_ = true;
     ++c.command_samples;
@@ -96,7 +104,7 @@ class CommandReceiver {
   }
 
   bool has_value() const { return has_value_; }
-  const Value& value() const { return value_; }
+  const ActuatorCommand<N>& command() const { return command_; }
   std::uint64_t value_time_us() const { return value_time_us_; }
   const can::E2EReceiver& receiver(unsigned frame_index) const { return rx_[frame_index]; }
   const can::CodecCounters& codec_counters() const { return codec_; }
@@ -107,7 +115,7 @@ class CommandReceiver {
   can::SampleAssembler<kFrames> assembler_{};
   std::array<can::CommandMode, kFrames> frame_mode_{};
   Value staging_{};
-  Value value_{};
+  ActuatorCommand<N> command_{};
   std::uint64_t value_time_us_ = 0;
   bool has_value_ = false;
   can::CodecCounters codec_{};

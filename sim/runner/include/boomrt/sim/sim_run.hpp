@@ -125,8 +125,8 @@ class SimRun {
   void follow_path(const Vec& q, bool running);
   void send_all(hal::CanBus& bus, const can::Frame* frames, std::size_t n);
   void setup_log();
-  void log_row(double t_s, const can::JointCommands<double, N>& cmd);
-  void observe(double t_s, const can::JointCommands<double, N>& cmd);
+  void log_row(double t_s, const sim::ActuatorCommand<N>& cmd);
+  void observe(double t_s, const sim::ActuatorCommand<N>& cmd);
   bool write_summary(bool interrupted, double wall_s, const std::string& plot_error, std::string& error);
   std::string unsettled_reason() const;
 

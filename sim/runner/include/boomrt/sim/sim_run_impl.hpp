@@ -42,9 +42,9 @@ sim::SensorConfig<N> default_sensors(const Model<double, N>& boom) {
 // drive) sized to reach the joint's effort_max at 250 bar (joint_sensors.hpp says
 // why). A scenario or machine file may later fill EffortSensorConfig itself.
 template <int N>
-sim::EffortSensorConfig<N> default_effort_sensors(const std::array<double, N>& effort_max) {
+sim::EffortSensorConfig<N> default_effort_sensors(const VecN<double, N>& effort_max) {
   std::array<double, N> gain{};
-  for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) gain[i] = sim::effort_per_Pa_for(effort_max[i]);
+  for (int i = 0; i < N; ++i) gain[static_cast<std::size_t>(i)] = sim::effort_per_Pa_for(effort_max[i]);
   return sim::make_effort_sensor_config<N>(gain);
 }
 
@@ -92,7 +92,7 @@ bool SimRun<N>::prepare(std::string& error) {
   plant_.reset(q0);
   // The simulated sensors: the defaults, with what the scenario's [sensors] states.
   sim::SensorConfig<N> position = detail::default_sensors(boom);
-  sim::EffortSensorConfig<N> effort = detail::default_effort_sensors<N>(m_.config.control.effort_max);
+  sim::EffortSensorConfig<N> effort = detail::default_effort_sensors<N>(m_.config.control.executive.effort_max);
   const ScenarioSensors& ss = s_.sensors;
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     if (ss.position_quantum) position.quantum[i] = (*ss.position_quantum)[i];
@@ -465,7 +465,7 @@ void SimRun<N>::drain_boom(std::uint64_t now_us) {
 }
 
 template <int N>
-void SimRun<N>::log_row(double t_s, const can::JointCommands<double, N>& cmd) {
+void SimRun<N>::log_row(double t_s, const sim::ActuatorCommand<N>& cmd) {
   const sim::PlantSample<N>& p = plant_.sample();
   log_.set(col_.t, t_s);
   for (int i = 0; i < N; ++i) {
@@ -518,7 +518,7 @@ void SimRun<N>::log_row(double t_s, const can::JointCommands<double, N>& cmd) {
 }
 
 template <int N>
-void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
+void SimRun<N>::observe(double t_s, const sim::ActuatorCommand<N>& cmd) {
   const sim::PlantSample<N>& p = plant_.sample();
   meter_.sample(t_s, p.q);
   min_cop_margin_m_ = std::fmin(min_cop_margin_m_, p.stability.cop_margin_m);
@@ -528,7 +528,7 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
   min_force_angle_Nrad_ = std::fmin(min_force_angle_Nrad_, p.stability.force_angle_Nrad);
   min_applied_force_angle_Nrad_ = std::fmin(min_applied_force_angle_Nrad_, p.stability.applied_force_angle_Nrad);
   applied_tip_over_periods_ += p.stability.applied_tip_over ? 1U : 0U;
-  if (cmd.mode == can::CommandMode::kEffort) ++effort_periods_;
+  if (cmd.mode == sim::ActuatorMode::kEffort) ++effort_periods_;
   const sim::EcuTelemetry& tel = boom_.telemetry();
   const bool known = tel.controller_status.has;
   const can::ControllerMode mode = known ? tel.controller_status.value.mode : can::ControllerMode::kInit;
@@ -554,7 +554,7 @@ void SimRun<N>::observe(double t_s, const can::JointCommands<double, N>& cmd) {
     if (r.detected_after_ms && !r.recovered_at_s && t_s >= r.end_s && running) r.recovered_at_s = t_s;
     // Driven while the ECU said it was not running: a period in effort mode in which
     // some joint sped up (by more than 1 mrad/s or 1 mm/s); holding or braking is not driving.
-    if (!running && cmd.mode == can::CommandMode::kEffort &&
+    if (!running && cmd.mode == sim::ActuatorMode::kEffort &&
         (p.qd.cwiseAbs() - last_qd_.cwiseAbs()).maxCoeff() > 1e-3) {
       ++r.driven_while_not_running;
     }
@@ -595,7 +595,7 @@ int SimRun<N>::run(const std::atomic<bool>* stop) {
     operator_step(now_us);
     if (!o_.ecu_timing) ecu_step(now_us);
     drain_boom(now_us);
-    const can::JointCommands<double, N> cmd = boom_.command(now_us);
+    const sim::ActuatorCommand<N> cmd = boom_.command(now_us);
     log_row(t_s, cmd);
     observe(t_s, cmd);
     last_qd_ = plant_.sample().qd;
@@ -765,8 +765,8 @@ bool SimRun<N>::write_summary(bool interrupted, double wall_s, const std::string
   // as PayloadEstimate reported it (final; worst error over the last second).
   j.key("payload_true_kg").value(plant_model_.payload.mass_kg);
   j.key("payload_nominal_kg").value(m_.model.payload.mass_kg);
-  j.key("payload_rated_kg").value(m_.config.control.payload_rated_kg);
-  j.key("payload_estimation").value(m_.config.control.payload_estimate);
+  j.key("payload_rated_kg").value(m_.config.control.executive.payload.rated_kg);
+  j.key("payload_estimation").value(m_.config.control.executive.payload.estimate);
   const auto& pe = tel.payload_estimate;
   j.key("payload_estimate_kg");
   pe.has ? j.value(pe.value.mass_kg) : j.null();
