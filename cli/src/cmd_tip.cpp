@@ -86,7 +86,7 @@ struct RunTip {
   int report_grid(const LoadedMachine<N>& m, truck::StableTipShape<double, N>& search, const Vec3<double>& gravity,
                   const VecN<double, N>& stowed, double warning_m) const {
     const std::vector<TipGridPoint> points = run_tip_grid(search, m.model, gravity, stowed, TipGridSpec{});
-    const double limit_m = m.config.control.limit_margin;
+    const double limit_m = m.config.control.executive.envelope.limit_margin;
     const TipGridSummary s = summarise_tip_grid(points, warning_m, limit_m);
     if (args.has("json")) {
       JsonWriter j;
@@ -162,7 +162,7 @@ struct RunTip {
     truck::TipShapeConfig<double> sc;
     sc.platform_rad = platform;
     sc.clearance_m = clearance;
-    sc.warning_margin_m = m.config.control.warning_margin;
+    sc.warning_margin_m = m.config.control.executive.envelope.warning_margin;
     truck::StableTipShape<double, N> search;
     const TipChainError ce = search.configure(m.model, tm, m.config.stability, sc);
     if (ce != TipChainError::kOk) {
@@ -180,7 +180,7 @@ struct RunTip {
     }
     const truck::TipShape<double, N>& best = search.chosen();
     const truck::TipShape<double, N>& naive = search.naive();
-    const double limit = m.config.control.limit_margin;
+    const double limit = m.config.control.executive.envelope.limit_margin;
     if (args.has("json")) {
       JsonWriter j;
       j.begin_object();

@@ -74,7 +74,7 @@ std::vector<Vec3<double>> envelope_targets(const Machine& m, int count, std::uin
 
 bt::TipShapeConfig<double> shape_config(const Machine& m) {
   bt::TipShapeConfig<double> c;
-  c.warning_margin_m = m.cfg.control.warning_margin;
+  c.warning_margin_m = m.cfg.control.executive.envelope.warning_margin;
   return c;
 }
 

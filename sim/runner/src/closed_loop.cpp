@@ -34,9 +34,9 @@ sim::SensorConfig<N> default_sensors(const Model<double, N>& boom) {
 // drive) sized to reach the joint's effort_max at 250 bar (joint_sensors.hpp says
 // why). A scenario or machine file may later fill EffortSensorConfig itself.
 template <int N>
-sim::EffortSensorConfig<N> default_effort_sensors(const std::array<double, N>& effort_max) {
+sim::EffortSensorConfig<N> default_effort_sensors(const VecN<double, N>& effort_max) {
   std::array<double, N> gain{};
-  for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) gain[i] = sim::effort_per_Pa_for(effort_max[i]);
+  for (int i = 0; i < N; ++i) gain[static_cast<std::size_t>(i)] = sim::effort_per_Pa_for(effort_max[i]);
   return sim::make_effort_sensor_config<N>(gain);
 }
 
@@ -124,7 +124,7 @@ bool ClosedLoop<N>::prepare(std::string& error) {
 template <int N>
 bool ClosedLoop<N>::prepare_sensors(std::string& error) {
   sim::SensorConfig<N> position = default_sensors(plant_model_);
-  sim::EffortSensorConfig<N> effort = default_effort_sensors<N>(m_.config.control.effort_max);
+  sim::EffortSensorConfig<N> effort = default_effort_sensors<N>(m_.config.control.executive.effort_max);
   const ScenarioSensors& ss = s_.sensors;
   for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
     if (ss.position_quantum) position.quantum[i] = (*ss.position_quantum)[i];
@@ -365,7 +365,7 @@ LoopOutcome ClosedLoop<N>::run(const std::atomic<bool>* stop, PeriodObserver<N>&
     operator_step(now_us, observer);
     if (!o_.ecu_timing) ecu_step(now_us);
     drain_boom(now_us);
-    const can::JointCommands<double, N> cmd = boom_.command(now_us);
+    const sim::ActuatorCommand<N> cmd = boom_.command(now_us);
     observer.on_period(t_s, cmd);
     ++periods_;
     if (k == periods) break;  // the last row is the state at the end

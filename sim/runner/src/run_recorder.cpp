@@ -98,7 +98,7 @@ void RunRecorder<N>::add_columns(const LoadedMachine<N>& machine) {
 }
 
 template <int N>
-void RunRecorder<N>::row(double t_s, const can::JointCommands<double, N>& cmd, const ClosedLoop<N>& loop) {
+void RunRecorder<N>::row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop) {
   const sim::PlantSample<N>& p = loop.sample();
   const ecu::EcuNode<double, N>* ecu = loop.ecu();
   log_.set(col_.t, t_s);

@@ -36,7 +36,7 @@ void RunStatistics<N>::follow_path(const Vec& q, bool running) {
 }
 
 template <int N>
-void RunStatistics<N>::observe(double t_s, const can::JointCommands<double, N>& cmd, const sim::PlantSample<N>& p,
+void RunStatistics<N>::observe(double t_s, const sim::ActuatorCommand<N>& cmd, const sim::PlantSample<N>& p,
                                const sim::EcuTelemetry& tel, std::uint64_t t0_us) {
   meter_.sample(t_s, p.q);
   min_cop_margin_m_ = std::fmin(min_cop_margin_m_, p.stability.cop_margin_m);
@@ -46,7 +46,7 @@ void RunStatistics<N>::observe(double t_s, const can::JointCommands<double, N>& 
   min_force_angle_Nrad_ = std::fmin(min_force_angle_Nrad_, p.stability.force_angle_Nrad);
   min_applied_force_angle_Nrad_ = std::fmin(min_applied_force_angle_Nrad_, p.stability.applied_force_angle_Nrad);
   applied_tip_over_periods_ += p.stability.applied_tip_over ? 1U : 0U;
-  if (cmd.mode == can::CommandMode::kEffort) ++effort_periods_;
+  if (cmd.mode == sim::ActuatorMode::kEffort) ++effort_periods_;
   const bool known = tel.controller_status.has;
   const can::ControllerMode mode = known ? tel.controller_status.value.mode : can::ControllerMode::kInit;
   const bool running = known && mode == can::ControllerMode::kActive;
@@ -71,7 +71,7 @@ void RunStatistics<N>::observe(double t_s, const can::JointCommands<double, N>& 
     if (r.detected_after_ms && !r.recovered_at_s && t_s >= r.end_s && running) r.recovered_at_s = t_s;
     // Driven while the ECU said it was not running: a period in effort mode in which
     // some joint sped up (by more than 1 mrad/s or 1 mm/s); holding or braking is not driving.
-    if (!running && cmd.mode == can::CommandMode::kEffort &&
+    if (!running && cmd.mode == sim::ActuatorMode::kEffort &&
         (p.qd.cwiseAbs() - last_qd_.cwiseAbs()).maxCoeff() > 1e-3) {
       ++r.driven_while_not_running;
     }

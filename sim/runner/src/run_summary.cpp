@@ -64,8 +64,8 @@ void write_payload(JsonWriter& j, const ClosedLoop<N>& loop, const RunStatistics
   // as PayloadEstimate reported it (final; worst error over the last second).
   j.key("payload_true_kg").value(loop.plant_model().payload.mass_kg);
   j.key("payload_nominal_kg").value(m.model.payload.mass_kg);
-  j.key("payload_rated_kg").value(m.config.control.payload_rated_kg);
-  j.key("payload_estimation").value(m.config.control.payload_estimate);
+  j.key("payload_rated_kg").value(m.config.control.executive.payload.rated_kg);
+  j.key("payload_estimation").value(m.config.control.executive.payload.estimate);
   const auto& pe = tel.payload_estimate;
   j.key("payload_estimate_kg");
   pe.has ? j.value(pe.value.mass_kg) : j.null();

@@ -20,7 +20,7 @@ void SimRun<N>::on_set_point(double t_s, const VecN<double, N>& target) {
 }
 
 template <int N>
-void SimRun<N>::on_period(double t_s, const can::JointCommands<double, N>& cmd) {
+void SimRun<N>::on_period(double t_s, const sim::ActuatorCommand<N>& cmd) {
   recorder_.row(t_s, cmd, loop_);
   stats_.observe(t_s, cmd, loop_.sample(), loop_.telemetry(), loop_.t0_us());
 }

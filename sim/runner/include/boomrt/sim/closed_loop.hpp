@@ -56,7 +56,7 @@ class PeriodObserver {
   // The operator's set point `target` went out for the first time at t_s.
   virtual void on_set_point(double t_s, const VecN<double, N>& target) = 0;
   // The state at t_s and the actuators' command for [t_s, t_s + dt], before the plant advances.
-  virtual void on_period(double t_s, const can::JointCommands<double, N>& cmd) = 0;
+  virtual void on_period(double t_s, const sim::ActuatorCommand<N>& cmd) = 0;
 };
 
 struct LoopOutcome {

@@ -23,7 +23,7 @@ class RunRecorder {
   // What the loop's bus is to show every frame to (nullptr without --candump).
   hal::BusMonitor* capture() { return capturing_ ? &candump_ : nullptr; }
   // The row for t_s: the loop's state and the actuators' command for [t_s, t_s + dt].
-  void row(double t_s, const can::JointCommands<double, N>& cmd, const ClosedLoop<N>& loop);
+  void row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop);
   // Renames run.csv into place; false when writing failed.
   bool finish_csv() { return log_.finish(); }
   // Renames the capture into place (true without one); the loop must no longer show it frames.

@@ -43,7 +43,7 @@ class RunStatistics {
   void set_point(double t_s, const Vec& target, const Vec& q);
   // One period: the plant's state at t_s, the actuators' command, the ECU's telemetry
   // as the boom node received it (t0_us: the bus time of t = 0).
-  void observe(double t_s, const can::JointCommands<double, N>& cmd, const sim::PlantSample<N>& p,
+  void observe(double t_s, const sim::ActuatorCommand<N>& cmd, const sim::PlantSample<N>& p,
                const sim::EcuTelemetry& tel, std::uint64_t t0_us);
 
   const SettlingMeter<N>& meter() const { return meter_; }

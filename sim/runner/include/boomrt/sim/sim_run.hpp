@@ -38,7 +38,7 @@ class SimRun final : private PeriodObserver<N> {
 
  private:
   void on_set_point(double t_s, const VecN<double, N>& target) override;
-  void on_period(double t_s, const can::JointCommands<double, N>& cmd) override;
+  void on_period(double t_s, const sim::ActuatorCommand<N>& cmd) override;
 
   SimOptions o_;
   ClosedLoop<N> loop_;
