@@ -19,6 +19,20 @@ target_link_libraries(boomrt_test_support PUBLIC Eigen3::Eigen boomrt::allocatio
 target_compile_definitions(boomrt_test_support PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 boomrt_strict(boomrt_test_support)
 
+# What the tests use to run the tools and read what they wrote: one process runner
+# (through the cross build's emulator when there is one), one JSON reader
+# (nlohmann-json), temporary files unique per test process.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(boomrt_tool_test_support STATIC support/run_process.cpp support/json_read.cpp support/temp_files.cpp)
+target_include_directories(boomrt_tool_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(boomrt_tool_test_support PUBLIC nlohmann_json::nlohmann_json GTest::gtest)
+set(emulator_argv "")
+foreach(arg ${CMAKE_CROSSCOMPILING_EMULATOR})
+  string(APPEND emulator_argv "\"${arg}\",")
+endforeach()
+target_compile_definitions(boomrt_tool_test_support PRIVATE "BOOMRT_TEST_EMULATOR=${emulator_argv}")
+boomrt_strict(boomrt_tool_test_support)
+
 # boomrt_require_debian_python(IMPORT "module, ..." PACKAGES "python3-x ..." FOR "what needs it"):
 # sets BOOMRT_DEBIAN_PYTHON3 to Debian's own python3 (the references are Debian
 # packages) and fails configuring, naming the packages, when it cannot import them.
@@ -39,7 +53,7 @@ endfunction()
 function(boomrt_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE boomrt::core boomrt_test_support ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE boomrt::core boomrt_test_support boomrt_tool_test_support ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE BOOMRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   boomrt_strict(${name})
   set(labels unit)
@@ -51,6 +65,16 @@ function(boomrt_add_gtest name)
   # -LE slow both still select it.
   list(JOIN labels "-" label)
   gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# boomrt_add_cli_test(NAME SOURCES ... [LIBS ...] [LABELS ...]): a gtest that runs the
+# boomrt tool of this build (BOOMRT_CLI) as a user does, through tests/cli/run_cli.hpp.
+function(boomrt_add_cli_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  boomrt_add_gtest(${name} SOURCES ${ARG_SOURCES} LIBS ${ARG_LIBS} LABELS ${ARG_LABELS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
+  target_compile_definitions(${name} PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>")
+  add_dependencies(${name} boomrt)
 endfunction()
 
 # BOOMRT_TEST_AREAS (e.g. "core;cli") limits the build to some areas; empty = all.

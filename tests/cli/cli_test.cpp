@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
 #include <string>
 #include <vector>
 
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
-#include "json_fields.hpp"
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace boomrt::test {
@@ -43,8 +42,7 @@ void expect_same_double(double json, double library) {
 }
 
 TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
-  const CliResult r = run_cli("dynamics --config '" + kConfig +
-                              "' --q -0.2,0.5,0.3,0.6,0.4 --qd 0.1,-0.2,0.3,0.05,0.2 --qdd=0.5,-0.5,0.2,0.1,-0.3 --json");
+  const CliResult r = run_cli({"dynamics", "--config", kConfig, "--q", "-0.2,0.5,0.3,0.6,0.4", "--qd", "0.1,-0.2,0.3,0.05,0.2", "--qdd=0.5,-0.5,0.2,0.1,-0.3", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << "exactly one JSON object on one line";
   EXPECT_EQ(r.out.front(), '{');
@@ -57,18 +55,17 @@ TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
   const VecN<double, 5> tau = rnea(m, data, q, qd, qdd);
   const Wrench<double> mount = mount_wrench(data);
   const Wrench<double> cg = cg_wrench(m, mount);
-  const std::vector<double> jtau = json_array(r.out, "tau");
+  const Json j = parse_json(r.out);
+  const std::vector<double> jtau = numbers(j.at("tau"));
   ASSERT_EQ(jtau.size(), 5u) << r.out;
   for (int i = 0; i < 5; ++i) expect_same_double(jtau[static_cast<std::size_t>(i)], tau[i]);
-  const std::size_t mw = r.out.find("\"mount_wrench\"");
-  const std::size_t cw = r.out.find("\"cg_wrench\"");
-  ASSERT_NE(mw, std::string::npos);
-  ASSERT_NE(cw, std::string::npos);
-  const std::vector<double> mf = json_array(r.out.substr(mw), "force");
-  const std::vector<double> mm = json_array(r.out.substr(mw), "moment");
-  const std::vector<double> cf = json_array(r.out.substr(cw), "force");
-  const std::vector<double> cm = json_array(r.out.substr(cw), "moment");
+  const std::vector<double> mf = numbers(j.at("mount_wrench").at("force"));
+  const std::vector<double> mm = numbers(j.at("mount_wrench").at("moment"));
+  const std::vector<double> cf = numbers(j.at("cg_wrench").at("force"));
+  const std::vector<double> cm = numbers(j.at("cg_wrench").at("moment"));
   ASSERT_EQ(mf.size(), 3u);
+  ASSERT_EQ(mm.size(), 3u);
+  ASSERT_EQ(cf.size(), 3u);
   ASSERT_EQ(cm.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     expect_same_double(mf[i], mount.force_N[static_cast<Eigen::Index>(i)]);
@@ -79,73 +76,73 @@ TEST(Cli, JsonHoldsTheLibrarysNumbersToTheLastBit) {
 }
 
 TEST(Cli, NegativeValuesWorkInBothSpellings) {
-  const CliResult a = run_cli("dynamics --config '" + kConfig + "' --q -0.2,0.5,0.3,0.6,0.4 --json");
-  const CliResult b = run_cli("dynamics --config '" + kConfig + "' --q=-0.2,0.5,0.3,0.6,0.4 --json");
+  const CliResult a = run_cli({"dynamics", "--config", kConfig, "--q", "-0.2,0.5,0.3,0.6,0.4", "--json"});
+  const CliResult b = run_cli({"dynamics", "--config", kConfig, "--q=-0.2,0.5,0.3,0.6,0.4", "--json"});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(a.out, b.out);
-  EXPECT_EQ(json_array(a.out, "q").at(0), -0.2);
+  EXPECT_EQ(parse_json(a.out).at("q").at(0).get<double>(), -0.2);
 }
 
 TEST(Cli, FourJointConfigUsesTheFourJointModel) {
-  const CliResult r = run_cli("dynamics --config '" + kPaper + "' --q 0,0.261799,0,0 --json");
+  const CliResult r = run_cli({"dynamics", "--config", kPaper, "--q", "0,0.261799,0,0", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Model<double, 4> m = load<4>(kPaper);
   Data<double, 4> data;
   VecN<double, 4> q(0, 0.261799, 0, 0);
   const VecN<double, 4> tau = rnea(m, data, q, VecN<double, 4>::Zero().eval(), VecN<double, 4>::Zero().eval());
-  const std::vector<double> jtau = json_array(r.out, "tau");
+  const std::vector<double> jtau = numbers(parse_json(r.out).at("tau"));
   ASSERT_EQ(jtau.size(), 4u);
   for (int i = 0; i < 4; ++i) expect_same_double(jtau[static_cast<std::size_t>(i)], tau[i]);
 }
 
 TEST(Cli, TableOutputNamesJointsAndWrenches) {
-  const CliResult r = run_cli("dynamics --config '" + kConfig + "' --q 0,0.261799,0,0,0");
+  const CliResult r = run_cli({"dynamics", "--config", kConfig, "--q", "0,0.261799,0,0,0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* word : {"turntable", "lower_boom", "extension", "bucket", "mount wrench", "CG wrench"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }
 
-void expect_usage_error(const std::string& args, const std::string& message) {
+void expect_usage_error(const std::vector<std::string>& args, const std::string& message) {
   const CliResult r = run_cli(args);
-  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
-  EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+  EXPECT_EQ(r.exit_code, 2) << command_line(args) << "\n" << r.out;
+  EXPECT_NE(r.err.find(message), std::string::npos) << command_line(args) << "\nstderr: " << r.err;
 }
 
 TEST(Cli, WrongVectorLengthIsAClearError) {
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,0", "--q: expected 5 comma-separated numbers, got 3");
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,0,0,0 --qd 1,2",
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,0.2,0"}, "--q: expected 5 comma-separated numbers, got 3");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,0.2,0,0,0", "--qd", "1,2"},
                      "--qd: expected 5 comma-separated numbers, got 2");
 }
 
 TEST(Cli, NonNumbersAreRefused) {
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,abc,0,0,0", "--q: 'abc' is not a finite number (entry 2)");
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,nan,0,0,0", "'nan' is not a finite number");
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0.2,,0,0", "'' is not a finite number (entry 3)");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,abc,0,0,0"}, "--q: 'abc' is not a finite number (entry 2)");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,nan,0,0,0"}, "'nan' is not a finite number");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,0.2,,0,0"}, "'' is not a finite number (entry 3)");
 }
 
 TEST(Cli, OutOfLimitJointsFailUnlessAllowed) {
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,2.0,0,0,0",
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,2.0,0,0,0"},
                      "--q entry 2 (lower_boom) = 2 is outside its limits");
-  const CliResult r = run_cli("dynamics --config '" + kConfig + "' --q 0,2.0,0,0,0 --allow-out-of-limits --json");
+  const CliResult r = run_cli({"dynamics", "--config", kConfig, "--q", "0,2.0,0,0,0", "--allow-out-of-limits", "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
-  EXPECT_EQ(json_array(r.out, "tau").size(), 5u);
+  EXPECT_EQ(numbers(parse_json(r.out).at("tau")).size(), 5u);
 }
 
 TEST(Cli, UnknownOptionsAndMissingValuesAreRefused) {
-  expect_usage_error("dynamics --config '" + kConfig + "' --q 0,0,0,0,0 --frobnicate", "unknown option --frobnicate");
-  expect_usage_error("dynamics --config '" + kConfig + "' --q", "option --q needs a value");
-  expect_usage_error("dynamics --config '" + kConfig + "'", "--q is required");
-  expect_usage_error("nosuchcommand", "unknown command 'nosuchcommand'");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q", "0,0,0,0,0", "--frobnicate"}, "unknown option --frobnicate");
+  expect_usage_error({"dynamics", "--config", kConfig, "--q"}, "option --q needs a value");
+  expect_usage_error({"dynamics", "--config", kConfig}, "--q is required");
+  expect_usage_error({"nosuchcommand"}, "unknown command 'nosuchcommand'");
 }
 
 TEST(Cli, HelpOnEveryLevel) {
-  const CliResult top = run_cli("--help");
+  const CliResult top = run_cli({"--help"});
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("dynamics"), std::string::npos);
-  const CliResult sub = run_cli("dynamics --help");
+  const CliResult sub = run_cli({"dynamics", "--help"});
   EXPECT_EQ(sub.exit_code, 0);
   EXPECT_NE(sub.out.find("--qdd"), std::string::npos);
 }

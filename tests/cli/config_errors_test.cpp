@@ -13,7 +13,9 @@ namespace boomrt::test {
 namespace {
 
 const std::string kDefault = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml";
-const char* kPose = "--q 0,0.261799,0,0,0";
+
+// `boomrt dynamics --config PATH` at a pose inside every limit.
+CliResult dynamics(const std::string& path) { return run_cli({"dynamics", "--config", path, "--q", "0,0.261799,0,0,0"}); }
 
 // The default file with the n-th occurrence (1-based) of `from` replaced by `to`.
 std::string edited(const std::string& from, const std::string& to, int nth = 1) {
@@ -45,7 +47,7 @@ int line_of(const std::string& text, const std::string& needle, int nth = 1) {
 void expect_config_error(const std::string& name, const std::string& text, int line,
                          const std::string& key, const std::string& message) {
   const std::string path = write_temp(name + ".toml", text);
-  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  const CliResult r = dynamics(path);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   const std::string prefix = path + ":" + std::to_string(line) + ": " + key + ": ";
   EXPECT_NE(r.err.find(prefix), std::string::npos) << "stderr was: " << r.err << "expected prefix: " << prefix;
@@ -55,7 +57,7 @@ void expect_config_error(const std::string& name, const std::string& text, int l
 }
 
 TEST(ConfigErrors, DefaultConfigLoads) {
-  const CliResult r = run_cli("dynamics --config '" + kDefault + "' " + kPose);
+  const CliResult r = dynamics(kDefault);
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
@@ -150,7 +152,7 @@ TEST(ConfigErrors, JointCountDifferentFromTheCompiledN) {
     three.erase(a, b - a);
   }
   const std::string path = write_temp("three_joints.toml", three);
-  const CliResult r = run_cli("dynamics --config '" + path + "' --q 0,0,0");
+  const CliResult r = run_cli({"dynamics", "--config", path, "--q", "0,0,0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path + ": boom.joints: 3 joints; this build supports booms of 4 or 5 joints"),
             std::string::npos)
@@ -160,12 +162,12 @@ TEST(ConfigErrors, JointCountDifferentFromTheCompiledN) {
 TEST(ConfigErrors, SyntaxErrorAndMissingFile) {
   const std::string text = edited("mass = 250.0", "mass = = 250.0");
   const std::string path = write_temp("syntax.toml", text);
-  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  const CliResult r = dynamics(path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(path + ":" + std::to_string(line_of(text, "mass = = 250.0")) + ": TOML syntax error"),
             std::string::npos)
       << r.err;
-  const CliResult m = run_cli("dynamics --config /nonexistent/boom.toml " + std::string(kPose));
+  const CliResult m = dynamics("/nonexistent/boom.toml");
   EXPECT_EQ(m.exit_code, 2);
   EXPECT_NE(m.err.find("/nonexistent/boom.toml: cannot read file"), std::string::npos) << m.err;
 }
@@ -278,7 +280,7 @@ TEST(ConfigErrors, ControlSubTablesAreOptionalWithDocumentedDefaults) {
   const std::size_t law = text.find("law = ");
   text.erase(law, text.find('\n', law) - law);
   const std::string path = write_temp("control_defaults.toml", text);
-  const CliResult r = run_cli("dynamics --config '" + path + "' " + kPose);
+  const CliResult r = dynamics(path);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   config::MachineConfig<5> cfg;
   config::ConfigError err;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "boomrt/version.hpp"
 #include "run_cli.hpp"
@@ -14,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kPose = "dynamics --q 0,0.261799,0,0,0";
+const std::vector<std::string> kPose = {"dynamics", "--q", "0,0.261799,0,0,0"};
 
 // A fresh prefix holding a copy of the built boomrt at bin/boomrt, as an install
 // would place it; the path as the kernel reports it (canonical).
@@ -35,7 +36,7 @@ TEST(DefaultMachineFile, BuiltToolReadsTheBuildTreesCopy) {
 
 TEST(DefaultMachineFile, ToolWithoutItsDataNamesThePathTriedAndExitsTwo) {
   const fs::path root = prefix_with_tool("bare_prefix");
-  const CliResult r = run_exe((root / "bin" / "boomrt").string(), kPose);
+  const CliResult r = run_tool((root / "bin" / "boomrt").string(), kPose);
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.err.find((root / "bin" / ".." / "share" / "boomrt" / "config" / "f450_boom.toml").string()),
             std::string::npos)
@@ -48,14 +49,14 @@ TEST(DefaultMachineFile, ToolMovedWithItsDataDirectoryReadsThatCopy) {
   const fs::path root = prefix_with_tool("moved_prefix");
   fs::create_directories(root / "share" / "boomrt" / "config");
   fs::copy_file(BOOMRT_SOURCE_DIR "/config/f450_boom.toml", root / "share" / "boomrt" / "config" / "f450_boom.toml");
-  const CliResult r = run_exe((root / "bin" / "boomrt").string(), kPose);
+  const CliResult r = run_tool((root / "bin" / "boomrt").string(), kPose);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(root.string()), std::string::npos) << r.out;
   fs::remove_all(root);
 }
 
 TEST(ToolVersion, PrintsTheToolNameAndTheProjectVersion) {
-  const CliResult r = run_cli("--version");
+  const CliResult r = run_cli({"--version"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, std::string("boomrt ") + BOOMRT_VERSION_STRING + "\n");
   EXPECT_EQ(std::string(BOOMRT_VERSION_STRING).rfind(BOOMRT_VERSION, 0), 0u) << BOOMRT_VERSION_STRING;

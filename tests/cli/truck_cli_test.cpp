@@ -6,11 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 #include <string>
 #include <vector>
 
-#include "json_fields.hpp"
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace boomrt::test {
@@ -20,37 +19,26 @@ const std::string kConfig = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.
 // Sprung 5000 kg + unsprung 2 x 175 + 2 x 275 kg of the default truck.
 const double kTruckWeight_N = 5900.0 * 9.80665;
 
-double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
-  std::smatch m;
-  EXPECT_TRUE(std::regex_search(json, m, re)) << key << " in " << json;
-  return m.empty() ? NAN : std::strtod(m[1].str().c_str(), nullptr);
-}
-
-std::string json_text(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":(\"[^\"]*\"|true|false)");
-  std::smatch m;
-  EXPECT_TRUE(std::regex_search(json, m, re)) << key << " in " << json;
-  return m.empty() ? "" : m[1].str();
-}
-
 struct Loads {
   double fl, fr, rl, rr, fz, mx, my;
-  std::string json;
+  Json json;
 };
 
-Loads loads(const std::string& args) {
-  const CliResult r = run_cli("loads --config '" + kConfig + "' " + args + " --json");
+// `boomrt loads --config <default machine> ARGS --json`, parsed.
+Loads loads(std::vector<std::string> args) {
+  args.insert(args.begin(), {"loads", "--config", kConfig});
+  args.push_back("--json");
+  const CliResult r = run_cli(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   Loads l{};
-  l.json = r.out;
-  l.fl = json_number(r.out, "fl");
-  l.fr = json_number(r.out, "fr");
-  l.rl = json_number(r.out, "rl");
-  l.rr = json_number(r.out, "rr");
-  const std::size_t cg = r.out.find("\"cg_wrench\"");
-  const std::vector<double> f = json_array(r.out.substr(cg), "force");
-  const std::vector<double> m = json_array(r.out.substr(cg), "moment");
+  l.json = parse_json(r.out);
+  const Json& w = l.json.at("wheel_loads");
+  l.fl = number_or_nan(w.at("fl"));
+  l.fr = number_or_nan(w.at("fr"));
+  l.rl = number_or_nan(w.at("rl"));
+  l.rr = number_or_nan(w.at("rr"));
+  const std::vector<double> f = numbers(l.json.at("cg_wrench").at("force"));
+  const std::vector<double> m = numbers(l.json.at("cg_wrench").at("moment"));
   EXPECT_EQ(f.size(), 3u);
   EXPECT_EQ(m.size(), 3u);
   if (f.size() == 3 && m.size() == 3) {
@@ -61,27 +49,37 @@ Loads loads(const std::string& args) {
   return l;
 }
 
+// --payload KG, at the precision the bisection needs.
+std::vector<std::string> with_payload(std::vector<std::string> args, double kg) {
+  char value[64];
+  std::snprintf(value, sizeof value, "%.9f", kg);
+  args.insert(args.end(), {"--payload", value});
+  return args;
+}
+
 TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
-  const Loads l = loads("--q 0.7,0.5,0.3,0.6,0.2");
-  for (const char* key : {"wheel_loads", "lifted", "cg_wrench", "stability", "min_load_ratio", "cop_margin_m",
-                          "force_angle", "critical_edge", "tip_over"}) {
-    EXPECT_NE(l.json.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  const Loads l = loads({"--q", "0.7,0.5,0.3,0.6,0.2"});
+  for (const char* key : {"wheel_loads", "lifted", "cg_wrench", "stability"}) {
+    EXPECT_TRUE(l.json.contains(key)) << key;
+  }
+  for (const char* key : {"min_load_ratio", "cop_margin_m", "force_angle", "critical_edge", "tip_over"}) {
+    EXPECT_TRUE(l.json.at("stability").contains(key)) << key;
   }
   // Level ground: the loads carry the truck's weight plus the boom's downward force.
   const double sum = l.fl + l.fr + l.rl + l.rr;
   EXPECT_NEAR(sum, kTruckWeight_N - l.fz, 1e-9 * sum);
-  EXPECT_EQ(json_text(l.json, "tip_over"), "false");
+  EXPECT_EQ(l.json.at("stability").at("tip_over"), false);
 }
 
 TEST(LoadsCli, BoomForwardGivesSymmetricLoads) {
-  const Loads l = loads("--q 0,0.5,0.3,0.6,0.2");
+  const Loads l = loads({"--q", "0,0.5,0.3,0.6,0.2"});
   EXPECT_NEAR(l.fl, l.fr, 1e-9 * l.fl);
   EXPECT_NEAR(l.rl, l.rr, 1e-9 * l.rl);
 }
 
 TEST(LoadsCli, SwingingTheBoomToTheLeftMovesLoadFromTheRightWheels) {
-  const Loads fwd = loads("--q 0,0.3,0,1.2,0");
-  const Loads left = loads("--q 1.5707963267948966,0.3,0,1.2,0");
+  const Loads fwd = loads({"--q", "0,0.3,0,1.2,0"});
+  const Loads left = loads({"--q", "1.5707963267948966,0.3,0,1.2,0"});
   EXPECT_GT(left.fl, fwd.fl);
   EXPECT_GT(left.rl, fwd.rl);
   EXPECT_LT(left.fr, fwd.fr);
@@ -91,47 +89,46 @@ TEST(LoadsCli, SwingingTheBoomToTheLeftMovesLoadFromTheRightWheels) {
 }
 
 TEST(LoadsCli, HeavyPayloadLiftsAWheelAndAHeavierOneTipsTheTruck) {
-  const std::string pose = "--q 1.5707963267948966,0,0,1.2,0";
+  const std::vector<std::string> pose = {"--q", "1.5707963267948966,0,0,1.2,0"};
   const Loads rated = loads(pose);
-  EXPECT_EQ(json_text(rated.json, "status"), "\"ok\"");
+  EXPECT_EQ(rated.json.at("status"), "ok");
   // Find where a wheel starts to lift (or the truck tips): bisection on the payload.
   auto beyond = [](const Loads& l) {
-    return l.json.find("\"lifted\":{\"fl\":false,\"fr\":false,\"rl\":false,\"rr\":false}") == std::string::npos ||
-           l.json.find("\"status\":\"tip_over\"") != std::string::npos;
+    const Json& lifted = l.json.at("lifted");
+    return lifted.at("fl") != false || lifted.at("fr") != false || lifted.at("rl") != false || lifted.at("rr") != false ||
+           l.json.at("status") == "tip_over";
   };
   double lo = 159, hi = 20000;
   for (int k = 0; k < 30; ++k) {
     const double mid = 0.5 * (lo + hi);
-    char arg[64];
-    std::snprintf(arg, sizeof arg, " --payload %.9f", mid);
-    (beyond(loads(pose + arg)) ? hi : lo) = mid;
+    (beyond(loads(with_payload(pose, mid))) ? hi : lo) = mid;
   }
   RecordProperty("lift_off_payload_kg", std::to_string(hi));
   EXPECT_GT(hi, 159.0);
   EXPECT_LT(hi, 20000.0);
   // Just past lift-off the truck still stands, on three wheels, and says which one lifted.
-  char arg[64];
-  std::snprintf(arg, sizeof arg, " --payload %.9f", hi);
-  const Loads lifted = loads(pose + arg);
-  EXPECT_EQ(json_text(lifted.json, "status"), "\"ok\"") << lifted.json;
-  EXPECT_EQ(json_number(lifted.json, "contacts"), 3.0) << lifted.json;
-  EXPECT_NE(lifted.json.find("true"), std::string::npos) << lifted.json;
+  const Loads lifted = loads(with_payload(pose, hi));
+  EXPECT_EQ(lifted.json.at("status"), "ok") << lifted.json;
+  EXPECT_EQ(lifted.json.at("contacts"), 3) << lifted.json;
+  const Json& wheels = lifted.json.at("lifted");
+  EXPECT_TRUE(wheels.at("fl") == true || wheels.at("fr") == true || wheels.at("rl") == true || wheels.at("rr") == true)
+      << lifted.json;
   EXPECT_GE(std::min({lifted.fl, lifted.fr, lifted.rl, lifted.rr}), 0.0);
-  const Loads tipped = loads(pose + " --payload 50000");
-  EXPECT_EQ(json_text(tipped.json, "status"), "\"tip_over\"");
-  EXPECT_EQ(json_text(tipped.json, "tip_over"), "true");
+  const Loads tipped = loads(with_payload(pose, 50000));
+  EXPECT_EQ(tipped.json.at("status"), "tip_over");
+  EXPECT_EQ(tipped.json.at("stability").at("tip_over"), true);
 }
 
 TEST(LoadsCli, SlopeChangesTheBalance) {
-  const Loads level = loads("--q 0,0.3,0,0.6,0");
-  const Loads slope = loads("--q 0,0.3,0,0.6,0 --slope-roll 0.0872664626");
+  const Loads level = loads({"--q", "0,0.3,0,0.6,0"});
+  const Loads slope = loads({"--q", "0,0.3,0,0.6,0", "--slope-roll", "0.0872664626"});
   EXPECT_NE(level.fl - level.fr, slope.fl - slope.fr);
   // Rolled left side up: the right wheels carry more.
   EXPECT_GT(slope.fr, slope.fl);
 }
 
 TEST(LoadsCli, TableOutput) {
-  const CliResult r = run_cli("loads --config '" + kConfig + "' --q 0,0.3,0,0.6,0");
+  const CliResult r = run_cli({"loads", "--config", kConfig, "--q", "0,0.3,0,0.6,0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* word : {"front left", "rear right", "min load ratio", "centre of pressure", "force angle"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
@@ -139,20 +136,25 @@ TEST(LoadsCli, TableOutput) {
 }
 
 TEST(LoadsCli, BadArgumentsExitTwo) {
-  for (const char* args : {"--q 0,0.3,0,0.6,0 --payload -5", "--q 0,0.3,0,0.6,0 --slope-roll abc",
-                           "--q 0,0.3,0", "--q 0,3.0,0,0.6,0"}) {
-    const CliResult r = run_cli("loads --config '" + kConfig + "' " + args);
-    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
-    EXPECT_FALSE(r.err.empty()) << args;
+  const std::vector<std::vector<std::string>> bad = {{"--q", "0,0.3,0,0.6,0", "--payload", "-5"},
+                                                     {"--q", "0,0.3,0,0.6,0", "--slope-roll", "abc"},
+                                                     {"--q", "0,0.3,0"},
+                                                     {"--q", "0,3.0,0,0.6,0"}};
+  for (std::vector<std::string> args : bad) {
+    args.insert(args.begin(), {"loads", "--config", kConfig});
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << command_line(args) << ": " << r.err;
+    EXPECT_FALSE(r.err.empty()) << command_line(args);
   }
 }
 
 TEST(EnvelopeCli, SweepsAFullTurnSymmetrically) {
-  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 5 --json");
+  const CliResult r = run_cli({"envelope", "--config", kConfig, "--step-deg", "5", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::vector<double> angles = json_array(r.out, "angles_deg");
-  const std::vector<double> margin = json_array(r.out, "cop_margin_m");
-  const std::vector<double> beta = json_array(r.out, "force_angle");
+  const Json j = parse_json(r.out);
+  const std::vector<double> angles = numbers(j.at("angles_deg"));
+  const std::vector<double> margin = numbers(j.at("cop_margin_m"));
+  const std::vector<double> beta = numbers(j.at("force_angle"));
   ASSERT_EQ(angles.size(), 73u);
   ASSERT_EQ(margin.size(), 73u);
   ASSERT_EQ(beta.size(), 73u);
@@ -163,14 +165,14 @@ TEST(EnvelopeCli, SweepsAFullTurnSymmetrically) {
   }
   // Over the side is less stable than over the cab.
   EXPECT_LT(beta[18], beta[0]);
-  EXPECT_LE(json_number(r.out, "worst_force_angle"), beta[18]);
+  EXPECT_LE(j.at("worst_force_angle").get<double>(), beta[18]);
 }
 
 TEST(EnvelopeCli, PlotsAPng) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  if (!on_path("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   const std::string png = unique_temp("envelope_test.png");
   std::remove(png.c_str());
-  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 10 --plot '" + png + "'");
+  const CliResult r = run_cli({"envelope", "--config", kConfig, "--step-deg", "10", "--plot", png});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string bytes = read_file(png);
   ASSERT_GT(bytes.size(), 1000u);
@@ -179,7 +181,7 @@ TEST(EnvelopeCli, PlotsAPng) {
 }
 
 TEST(EnvelopeCli, BadStepIsRefused) {
-  const CliResult r = run_cli("envelope --config '" + kConfig + "' --step-deg 0");
+  const CliResult r = run_cli({"envelope", "--config", kConfig, "--step-deg", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--step-deg must be between 0.1 and 90"), std::string::npos) << r.err;
 }

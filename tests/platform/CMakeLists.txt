@@ -11,16 +11,9 @@ boomrt_add_gtest(boomrt_platform_test
   LIBS boomrt_loopbench_support boomrt_ecu_tick boomrt::machine_file
   LABELS unit)
 
-# The tools' tests start a child process: through the cross emulator when there is one.
-if(CMAKE_CROSSCOMPILING_EMULATOR)
-  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " boomrt_platform_launcher)
-else()
-  set(boomrt_platform_launcher "")
-endif()
 boomrt_add_gtest(boomrt_platform_tools_test SOURCES test_platform_tools.cpp LIBS boomrt::version LABELS unit)
 target_compile_definitions(boomrt_platform_tools_test PRIVATE
   BOOMRT_LOOPBENCH_EXE="$<TARGET_FILE:boomrt-loopbench>"
   BOOMRT_ECU_EXE="$<TARGET_FILE:boomrt-ecu>"
-  BOOMRT_CPU_GAPS_EXE="$<TARGET_FILE:boomrt-cpu-gaps>"
-  BOOMRT_PLATFORM_LAUNCHER="${boomrt_platform_launcher}")
+  BOOMRT_CPU_GAPS_EXE="$<TARGET_FILE:boomrt-cpu-gaps>")
 add_dependencies(boomrt_platform_tools_test boomrt-loopbench boomrt-ecu boomrt-cpu-gaps)

@@ -1,21 +1,11 @@
 # boomrt sim as a user runs it: closed-loop scenarios over the in-process bus, their
 # outputs, scenario files and their errors, fault reactions; the step-response meter.
 if(TARGET boomrt)
-  boomrt_add_gtest(boomrt_sim_cli_test SOURCES sim_cli_test.cpp LABELS unit cli sim)
-  target_include_directories(boomrt_sim_cli_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_compile_definitions(boomrt_sim_cli_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>")
-  add_dependencies(boomrt_sim_cli_test boomrt)
-  set(launcher "")
-  if(CMAKE_CROSSCOMPILING_EMULATOR)
-    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" launcher)
-    set(launcher "'${launcher}' ")
-  endif()
-  target_compile_definitions(boomrt_sim_cli_test PRIVATE BOOMRT_CLI_LAUNCHER="${launcher}")
+  boomrt_add_cli_test(boomrt_sim_cli_test SOURCES sim_cli_test.cpp LABELS unit cli sim)
 endif()
 # The fault matrix's cases in two-loop lockstep on the host, with the guest's machine
 # file (made by the same script the guest's image is packed with).
 if(TARGET boomrt)
-  find_package(nlohmann_json 3 REQUIRED)
   set(fm_machine ${CMAKE_CURRENT_BINARY_DIR}/fault_matrix_100hz.toml)
   set(fm_script ${PROJECT_SOURCE_DIR}/tests/hil/fault-matrix/guest-machine-file.sh)
   add_custom_command(OUTPUT ${fm_machine}
@@ -23,42 +13,33 @@ if(TARGET boomrt)
     DEPENDS ${fm_script} ${PROJECT_SOURCE_DIR}/config/f450_boom.toml VERBATIM)
   add_custom_target(boomrt_fault_matrix_machine_file DEPENDS ${fm_machine})
   # Label slow: ~50 runs of the tool, 10 minutes under ASan at -O0 (the host suite runs it).
-  boomrt_add_gtest(boomrt_fault_matrix_two_loops_test SOURCES fault_matrix_two_loops_test.cpp
-    LIBS nlohmann_json::nlohmann_json LABELS unit cli sim slow)
-  target_include_directories(boomrt_fault_matrix_two_loops_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_compile_definitions(boomrt_fault_matrix_two_loops_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>"
-    BOOMRT_CLI_LAUNCHER="${launcher}" BOOMRT_FM_MACHINE_FILE="${fm_machine}")
-  add_dependencies(boomrt_fault_matrix_two_loops_test boomrt boomrt_fault_matrix_machine_file)
+  boomrt_add_cli_test(boomrt_fault_matrix_two_loops_test SOURCES fault_matrix_two_loops_test.cpp
+    LABELS unit cli sim slow)
+  target_compile_definitions(boomrt_fault_matrix_two_loops_test PRIVATE BOOMRT_FM_MACHINE_FILE="${fm_machine}")
+  add_dependencies(boomrt_fault_matrix_two_loops_test boomrt_fault_matrix_machine_file)
   # The chassis tilt sensor through the closed loop: attitude signs, estimate vs truth, tilt faults.
-  boomrt_add_gtest(boomrt_sim_tilt_test SOURCES sim_tilt_test.cpp
-    LIBS nlohmann_json::nlohmann_json LABELS unit cli sim)
-  target_include_directories(boomrt_sim_tilt_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_compile_definitions(boomrt_sim_tilt_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>"
-    BOOMRT_CLI_LAUNCHER="${launcher}")
-  add_dependencies(boomrt_sim_tilt_test boomrt)
+  boomrt_add_cli_test(boomrt_sim_tilt_test SOURCES sim_tilt_test.cpp LABELS unit cli sim)
   # Both machine files through every built-in scenario (16 runs at 1 kHz: slow under qemu-user).
-  boomrt_add_gtest(boomrt_builtin_scenarios_supervised_test SOURCES builtin_scenarios_supervised_test.cpp
-    LIBS nlohmann_json::nlohmann_json LABELS unit cli sim slow)
-  target_include_directories(boomrt_builtin_scenarios_supervised_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_compile_definitions(boomrt_builtin_scenarios_supervised_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>"
-    BOOMRT_CLI_LAUNCHER="${launcher}")
-  add_dependencies(boomrt_builtin_scenarios_supervised_test boomrt)
+  boomrt_add_cli_test(boomrt_builtin_scenarios_supervised_test SOURCES builtin_scenarios_supervised_test.cpp
+    LABELS unit cli sim slow)
 endif()
 boomrt_add_gtest(boomrt_settling_test SOURCES settling_test.cpp LIBS boomrt::sim_runner LABELS unit sim)
 # Truth and belief: the payload estimated closed loop (the README's table), the
 # overload refused, the boom weighed on its valves before it moves (~25 runs).
 if(TARGET boomrt)
-  boomrt_add_gtest(boomrt_payload_belief_scenarios_test SOURCES payload_belief_scenarios_test.cpp
-    LIBS nlohmann_json::nlohmann_json LABELS unit cli sim slow)
-  target_include_directories(boomrt_payload_belief_scenarios_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/cli)
-  target_compile_definitions(boomrt_payload_belief_scenarios_test PRIVATE BOOMRT_CLI="$<TARGET_FILE:boomrt>"
-    BOOMRT_CLI_LAUNCHER="${launcher}")
-  add_dependencies(boomrt_payload_belief_scenarios_test boomrt)
+  boomrt_add_cli_test(boomrt_payload_belief_scenarios_test SOURCES payload_belief_scenarios_test.cpp
+    LABELS unit cli sim slow)
 endif()
 # The bus capture read by third-party tools: boomrt sim --candump, read back with
 # python-can's candump log reader and decoded with canmatrix against the DBC, its
 # positions and commands checked against run.csv (tests/sim/candump_check.py).
 # Both references are required (Debian python3-can, python3-canmatrix: scripts/deps/can.txt).
+# The shell-run tests below start the tool through the cross build's emulator, if any.
+set(launcher "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "' '" launcher)
+  set(launcher "'${launcher}' ")
+endif()
 if(TARGET boomrt)
   boomrt_require_debian_python(IMPORT "can, canmatrix.formats" PACKAGES "python3-can python3-canmatrix"
                                FOR "the bus capture test")
@@ -72,6 +53,6 @@ endif()
 if(TARGET boomrt)
   set(interrupt_dir ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run)
   add_test(NAME sim_interrupted_run_says_so_and_exits_130
-    COMMAND sh -c "rm -rf '${interrupt_dir}'; ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario paper-sim1 --duration 3000 --no-plots --out '${interrupt_dir}' >/dev/null 2>&1 & pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?; echo exit $rc; test $rc -eq 130 && grep -q '\"interrupted\":true' '${interrupt_dir}/summary.json' && test ! -e '${interrupt_dir}/run.csv.tmp'")
+    COMMAND sh -c "rm -rf '${interrupt_dir}'; ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario paper-sim1 --duration 3000 --no-plots --out '${interrupt_dir}' >/dev/null 2>&1 & pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?; echo exit $rc; test $rc -eq 130 && ${BOOMRT_DEBIAN_PYTHON3} -c 'import json, sys; sys.exit(json.load(open(sys.argv[1]))[\"interrupted\"] is not True)' '${interrupt_dir}/summary.json' && test ! -e '${interrupt_dir}/run.csv.tmp'")
   set_tests_properties(sim_interrupted_run_says_so_and_exits_130 PROPERTIES LABELS "unit;cli;sim")
 endif()

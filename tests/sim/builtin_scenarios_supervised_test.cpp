@@ -4,15 +4,16 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace {
 
 using boomrt::test::run_cli;
 using boomrt::test::unique_temp;
-using nlohmann::json;
+using json = boomrt::test::Json;
+using boomrt::test::parse_json;
 
 TEST(BuiltinScenarios, EveryRunSettlesOrReportsWhyNot) {
   for (const char* file : {"f450_boom.toml", "paper_4joint.toml"}) {
@@ -20,12 +21,11 @@ TEST(BuiltinScenarios, EveryRunSettlesOrReportsWhyNot) {
                                  "slope-5deg"}) {
       for (const char* law : {"pd-gravity", "computed-torque"}) {
         const std::string out = unique_temp(scenario);
-        const auto r = run_cli(std::string("sim --config '") + BOOMRT_SOURCE_DIR + "/config/" + file +
-                               "' --scenario " + scenario + " --controller " + law + " --out '" + out +
-                               "' --no-plots --json");
+        const auto r = run_cli({"sim", "--config", std::string(BOOMRT_SOURCE_DIR) + "/config/" + file, "--scenario",
+                                scenario, "--controller", law, "--out", out, "--no-plots", "--json"});
         SCOPED_TRACE(std::string(file) + " " + scenario + " " + law);
         ASSERT_EQ(r.exit_code, 0) << r.err;
-        const json s = json::parse(r.out);
+        const json s = parse_json(r.out);
         const bool settled = !s["settling_time_s"].is_null();
         const bool faulted = s["ecu_final_mode"] == "fault" && s["ecu_fault_code"].get<int>() % 256 != 0;
         // Held back: the envelope limited the move, or the overload refused it.

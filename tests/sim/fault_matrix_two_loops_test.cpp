@@ -7,17 +7,19 @@
 // accepted), a joint lost after a recovery.
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace {
 
 using boomrt::test::run_cli;
 using boomrt::test::unique_temp;
-using nlohmann::json;
+using json = boomrt::test::Json;
+using boomrt::test::parse_json;
 
 // The fault matrix's bounds (tests/hil/fault-matrix/guest-fault-matrix.sh).
 constexpr double kPathTol = 0.10;  // [rad or m] off the operator's path while RUN
@@ -40,14 +42,16 @@ const Timing kTimings[] = {{9000, 2000, 0.01, 1},       {9000, 2000, 0.01, 3},  
 
 json run_case(const std::string& c, const Timing& t) {
   const std::string out = unique_temp(c);
-  const std::string args = "sim --rate 100 --config '" + std::string(BOOMRT_FM_MACHINE_FILE) + "' --scenario '" +
-                           BOOMRT_SOURCE_DIR + "/tests/hil/fault-matrix/cases/" + c + ".toml' --out '" + out +
-                           "' --no-plots --json --ecu-phase-us " + std::to_string(t.phase_us) + " --ecu-jitter-us " +
-                           std::to_string(t.jitter_us) + " --ecu-skip-rate " + std::to_string(t.skip_rate) +
-                           " --seed " + std::to_string(t.seed) + " --frame-gap-us " + std::to_string(t.frame_gap_us);
+  const std::vector<std::string> args = {
+      "sim", "--rate", "100", "--config", BOOMRT_FM_MACHINE_FILE,
+      "--scenario", std::string(BOOMRT_SOURCE_DIR) + "/tests/hil/fault-matrix/cases/" + c + ".toml",
+      "--out", out, "--no-plots", "--json",
+      "--ecu-phase-us", std::to_string(t.phase_us), "--ecu-jitter-us", std::to_string(t.jitter_us),
+      "--ecu-skip-rate", std::to_string(t.skip_rate), "--seed", std::to_string(t.seed),
+      "--frame-gap-us", std::to_string(t.frame_gap_us)};
   const auto r = run_cli(args);
-  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
-  return json::parse(r.out);
+  EXPECT_EQ(r.exit_code, 0) << boomrt::test::command_line(args) << "\n" << r.err;
+  return parse_json(r.out);
 }
 
 std::string describe(const json& s) {

@@ -9,10 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace {
@@ -20,14 +21,15 @@ namespace {
 using boomrt::test::run_cli;
 using boomrt::test::unique_temp;
 using boomrt::test::write_temp;
-using nlohmann::json;
+using json = boomrt::test::Json;
+using boomrt::test::parse_json;
 
-json run(const std::string& args) {
-  const std::string out = unique_temp("payload");
-  const auto r = run_cli("sim --out '" + out + "' --no-plots --json " + args);
-  EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.err;
+json run(std::vector<std::string> args) {
+  args.insert(args.begin(), {"sim", "--out", unique_temp("payload"), "--no-plots", "--json"});
+  const auto r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 0) << boomrt::test::command_line(args) << "\n" << r.err;
   if (r.exit_code != 0) return json::object();
-  return json::parse(r.out);
+  return parse_json(r.out);
 }
 
 // The boom held at `pose` (the machine's five joints) with `payload_kg` in the
@@ -45,7 +47,7 @@ TEST(PayloadBelief, EstimateAtRestWithinTwoPercentOrThreeKg) {
   std::printf("|---|---|---|---|---|---|\n");
   for (int p = 0; p < 3; ++p) {
     for (const double m : {0.0, 80.0, 159.0, 300.0, 450.0}) {
-      const json s = run("--scenario '" + at_rest_scenario(m, poses[p]) + "'");
+      const json s = run({"--scenario", at_rest_scenario(m, poses[p])});
       ASSERT_FALSE(s.empty());
       SCOPED_TRACE("pose " + std::to_string(p) + ", " + std::to_string(m) + " kg");
       ASSERT_TRUE(s["payload_estimate_valid"].get<bool>());
@@ -70,7 +72,7 @@ TEST(PayloadBelief, EstimateAtRestWithinTwoPercentOrThreeKg) {
 TEST(PayloadBelief, EstimateDuringThePapersMovesWithinFivePercent) {
   for (const char* scenario : {"paper-sim1", "paper-sim2"}) {
     SCOPED_TRACE(scenario);
-    const json s = run(std::string("--scenario ") + scenario);
+    const json s = run({"--scenario", scenario});
     ASSERT_FALSE(s.empty());
     ASSERT_FALSE(s["settling_time_s"].is_null());
     EXPECT_LE(s["payload_estimate_error_kg"].get<double>(), 0.05 * 159.0);
@@ -81,7 +83,7 @@ TEST(PayloadBelief, EstimateDuringThePapersMovesWithinFivePercent) {
 }
 
 TEST(PayloadBelief, UnknownOverloadIsRefusedWhereBelievingTheRatedLoadTipsTheTruck) {
-  const json on = run("--scenario unknown-overload");
+  const json on = run({"--scenario", "unknown-overload"});
   ASSERT_FALSE(on.empty());
   EXPECT_NEAR(on["payload_true_kg"].get<double>(), 2.8 * 159.0, 1e-9);
   EXPECT_EQ(on["payload_nominal_kg"].get<double>(), 159.0);
@@ -93,7 +95,7 @@ TEST(PayloadBelief, UnknownOverloadIsRefusedWhereBelievingTheRatedLoadTipsTheTru
   EXPECT_GT(on["min_cop_margin_m"].get<double>(), 0.10);
 
   // The same run with the ECU believing the machine file's (rated) payload.
-  const json off = run("--scenario unknown-overload --payload-estimation off");
+  const json off = run({"--scenario", "unknown-overload", "--payload-estimation", "off"});
   ASSERT_FALSE(off.empty());
   EXPECT_FALSE(off["payload_estimation"].get<bool>());
   EXPECT_EQ(off["payload_believed_kg"].get<double>(), 159.0);
@@ -110,7 +112,7 @@ TEST(PayloadBelief, UnknownOverloadIsRefusedWhereBelievingTheRatedLoadTipsTheTru
 
 TEST(PayloadBelief, BoomWaitsOnItsValvesUntilWeighedThenTheOverloadRefusesTheMove) {
   // tip-over-approach: 450 kg, the operator asks at 0.5 s, before the estimate is valid.
-  const json s = run("--scenario tip-over-approach");
+  const json s = run({"--scenario", "tip-over-approach"});
   ASSERT_FALSE(s.empty());
   EXPECT_TRUE(s["payload_overload"].get<bool>());
   EXPECT_FALSE(s["wheel_lifted"].get<bool>());

@@ -8,15 +8,20 @@
 #include <cstdio>
 #include <regex>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
-#include "json_fields.hpp"
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace {
 
-using boomrt::test::json_array;
+using boomrt::test::Json;
+using boomrt::test::number_or_nan;
+using boomrt::test::numbers;
+using boomrt::test::read_json_file;
 using boomrt::test::read_file;
 using boomrt::test::run_cli;
 using boomrt::test::unique_temp;
@@ -29,87 +34,77 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-// A number field of the summary; NaN for null or missing.
-double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":(null|[-+0-9.eE]+|true|false)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) return std::nan("");
-  const std::string v = m[1];
-  if (v == "null") return std::nan("");
-  if (v == "true") return 1;
-  if (v == "false") return 0;
-  return std::strtod(v.c_str(), nullptr);
-}
+// A number of the summary at key (inside obj), null as NaN.
+double number(const Json& obj, const char* key) { return number_or_nan(obj.at(key)); }
 
-std::string json_string(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":\"([^\"]*)\"");
-  std::smatch m;
-  return std::regex_search(json, m, re) ? std::string(m[1]) : std::string();
-}
+// The reaction to the scenario's first fault.
+const Json& first_fault(const Json& summary) { return summary.at("faults").at(0); }
 
 struct SimResult {
   int exit_code;
   std::string dir;
-  std::string summary;
+  Json summary;  // summary.json when the run succeeded
   std::string err;
 };
 
-SimResult sim(const std::string& args) {
+// `boomrt sim --out DIR ARGS...`
+SimResult sim(std::vector<std::string> args) {
   SimResult r;
   r.dir = unique_temp("sim");
-  const auto res = run_cli("sim --out '" + r.dir + "' " + args);
+  args.insert(args.begin(), {"sim", "--out", r.dir});
+  const auto res = run_cli(args);
   r.exit_code = res.exit_code;
   r.err = res.err;
-  r.summary = read_file(r.dir + "/summary.json");
+  if (r.exit_code == 0) r.summary = read_json_file(r.dir + "/summary.json");
   return r;
 }
 
 TEST(SimScenario, PaperSim1TurntableSettlesWithGravityCompensation) {
-  const SimResult r = sim("--scenario paper-sim1 --no-plots");
+  const SimResult r = sim({"--scenario", "paper-sim1", "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_string(r.summary, "scenario"), "paper-sim1");
-  EXPECT_EQ(json_string(r.summary, "controller"), "pd-gravity");
-  const auto sp = json_array(r.summary, "setpoint");
-  const auto fq = json_array(r.summary, "final_q");
+  EXPECT_EQ(r.summary.at("scenario"), "paper-sim1");
+  EXPECT_EQ(r.summary.at("controller"), "pd-gravity");
+  const auto sp = numbers(r.summary.at("setpoint"));
+  const auto fq = numbers(r.summary.at("final_q"));
   ASSERT_EQ(sp.size(), 5U);
   ASSERT_EQ(fq.size(), 5U);
   EXPECT_NEAR(sp[0], 1.0472, 1e-9);
   for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_NEAR(fq[i], sp[i], i == 3 ? 0.005 : 0.5 * kDeg) << "joint " << i + 1;
   }
-  const double ts = json_number(r.summary, "settling_time_s");
+  const double ts = number(r.summary, "settling_time_s");
   ASSERT_FALSE(std::isnan(ts)) << "did not settle";
   EXPECT_GT(ts, 1.0);  // 60 degrees at <= 0.5 rad/s cannot take less than 2 s of motion
   EXPECT_LT(ts, 6.0);
-  EXPECT_EQ(json_array(r.summary, "force").size(), 3U);  // final_cg_wrench.force
-  EXPECT_EQ(json_array(r.summary, "max_overshoot").size(), 5U);
-  EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "run");
+  EXPECT_EQ(numbers(r.summary.at("final_cg_wrench").at("force")).size(), 3U);  // final_cg_wrench.force
+  EXPECT_EQ(numbers(r.summary.at("max_overshoot")).size(), 5U);
+  EXPECT_EQ(r.summary.at("ecu_final_mode"), "run");
   // One CSV row per period: 8 s at 1 kHz plus the start.
-  EXPECT_EQ(json_number(r.summary, "csv_rows"), 8001);
+  EXPECT_EQ(number(r.summary, "csv_rows"), 8001);
   EXPECT_TRUE(exists(r.dir + "/run.csv"));
   EXPECT_FALSE(exists(r.dir + "/run.csv.tmp"));
   EXPECT_FALSE(exists(r.dir + "/summary.json.tmp"));
 }
 
 TEST(SimScenario, PaperSim2UpperBoomSettles) {
-  const SimResult r = sim("--scenario paper-sim2 --no-plots");
+  const SimResult r = sim({"--scenario", "paper-sim2", "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto sp = json_array(r.summary, "setpoint");
-  const auto fq = json_array(r.summary, "final_q");
+  const auto sp = numbers(r.summary.at("setpoint"));
+  const auto fq = numbers(r.summary.at("final_q"));
   ASSERT_EQ(fq.size(), 5U);
   EXPECT_NEAR(sp[2], 0.523599, 1e-9);
   EXPECT_NEAR(fq[2], sp[2], 0.5 * kDeg);
-  EXPECT_FALSE(std::isnan(json_number(r.summary, "settling_time_s")));
+  EXPECT_FALSE(std::isnan(number(r.summary, "settling_time_s")));
 }
 
 TEST(SimScenario, PlainPdLeavesTheGravityErrorThatCompensationRemoves) {
-  const SimResult pd = sim("--scenario paper-sim2 --controller pd --no-plots");
-  const SimResult pdg = sim("--scenario paper-sim2 --controller pd-gravity --no-plots");
+  const SimResult pd = sim({"--scenario", "paper-sim2", "--controller", "pd", "--no-plots"});
+  const SimResult pdg = sim({"--scenario", "paper-sim2", "--controller", "pd-gravity", "--no-plots"});
   ASSERT_EQ(pd.exit_code, 0) << pd.err;
   ASSERT_EQ(pdg.exit_code, 0) << pdg.err;
-  EXPECT_EQ(json_string(pd.summary, "controller"), "pd");
-  const auto e_pd = json_array(pd.summary, "steady_state_error");
-  const auto e_pdg = json_array(pdg.summary, "steady_state_error");
+  EXPECT_EQ(pd.summary.at("controller"), "pd");
+  const auto e_pd = numbers(pd.summary.at("steady_state_error"));
+  const auto e_pdg = numbers(pdg.summary.at("steady_state_error"));
   ASSERT_EQ(e_pd.size(), 5U);
   // The lower boom carries the most weight: without compensation it sags by
   // gravity torque / kp; with compensation the error is within the encoder's reach.
@@ -118,49 +113,49 @@ TEST(SimScenario, PlainPdLeavesTheGravityErrorThatCompensationRemoves) {
 }
 
 TEST(SimScenario, TipOverApproachIsStoppedByTheEnvelopeBeforeTheTruckTips) {
-  const SimResult r = sim("--scenario tip-over-approach --no-plots");
+  const SimResult r = sim({"--scenario", "tip-over-approach", "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_number(r.summary, "tip_over"), 0);
-  EXPECT_EQ(json_number(r.summary, "wheel_lifted"), 0);
-  EXPECT_GT(json_number(r.summary, "envelope_limited_ticks"), 0);
+  EXPECT_EQ(r.summary.at("tip_over"), false);
+  EXPECT_EQ(r.summary.at("wheel_lifted"), false);
+  EXPECT_GT(number(r.summary.at("ecu_counters"), "envelope_limited_ticks"), 0);
   // The operator asked for a pose whose margin (0.027 m) is under the limit
   // (0.10 m): the boom stops short of it and the margin stays near the limit.
-  EXPECT_GT(json_number(r.summary, "min_cop_margin_m"), 0.05);
-  const auto fq = json_array(r.summary, "final_q");
+  EXPECT_GT(number(r.summary, "min_cop_margin_m"), 0.05);
+  const auto fq = numbers(r.summary.at("final_q"));
   ASSERT_EQ(fq.size(), 5U);
   EXPECT_LT(fq[3], 1.2 - 0.05);  // the extension did not reach full stroke
   // Neither the truck's whole wrench nor the boom's held one ever passed an edge.
-  EXPECT_GT(json_number(r.summary, "min_force_angle_Nrad"), 0);
-  EXPECT_GT(json_number(r.summary, "min_applied_force_angle_Nrad"), 0);
-  EXPECT_EQ(json_number(r.summary, "applied_tip_over_periods"), 0);
+  EXPECT_GT(number(r.summary, "min_force_angle_Nrad"), 0);
+  EXPECT_GT(number(r.summary, "min_applied_force_angle_Nrad"), 0);
+  EXPECT_EQ(number(r.summary, "applied_tip_over_periods"), 0);
 }
 
 // Plain PD cannot hold this load: the boom sinks over the side whatever the envelope
 // allows, the right wheels lift and the truck pivots on its left edge.
 TEST(SimScenario, TipOverApproachWithPlainPdTipsTheTruck) {
-  const SimResult r = sim("--scenario tip-over-approach --controller pd --no-plots");
+  const SimResult r = sim({"--scenario", "tip-over-approach", "--controller", "pd", "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_number(r.summary, "tip_over"), 1);
-  EXPECT_EQ(json_number(r.summary, "wheel_lifted"), 1);
+  EXPECT_EQ(r.summary.at("tip_over"), true);
+  EXPECT_EQ(r.summary.at("wheel_lifted"), true);
   // Pivoting, the ground carries the truck on the edge alone: the whole wrench's
   // force angle about that edge is 0 (no restoring moment left), never positive.
-  EXPECT_LE(json_number(r.summary, "min_force_angle_Nrad"), 0);
-  EXPECT_GT(json_number(r.summary, "applied_tip_over_periods"), 0);
+  EXPECT_LE(number(r.summary, "min_force_angle_Nrad"), 0);
+  EXPECT_GT(number(r.summary, "applied_tip_over_periods"), 0);
 }
 
 TEST(SimScenario, SlewToSideMovesTheLoadToTheLeftWheels) {
-  const SimResult r = sim("--scenario slew-to-side --no-plots");
+  const SimResult r = sim({"--scenario", "slew-to-side", "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto loads = json_array(r.summary, "final_wheel_loads");  // fl, fr, rl, rr
+  const auto loads = numbers(r.summary.at("final_wheel_loads"));  // fl, fr, rl, rr
   ASSERT_EQ(loads.size(), 4U);
   EXPECT_GT(loads[0], loads[1]);  // boom over the left side
   EXPECT_GT(loads[2], loads[3]);
-  EXPECT_FALSE(std::isnan(json_number(r.summary, "settling_time_s")));
+  EXPECT_FALSE(std::isnan(number(r.summary, "settling_time_s")));
 }
 
 TEST(SimScenario, PlotsArePngFiles) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
-  const SimResult r = sim("--scenario paper-sim1 --duration 1");
+  if (!boomrt::test::on_path("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+  const SimResult r = sim({"--scenario", "paper-sim1", "--duration", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* png : {"joint_angles.png", "joint_torques.png", "base_moments.png", "base_forces.png",
                           "wheel_loads.png", "stability.png"}) {
@@ -185,26 +180,26 @@ std::string silence_scenario(double start_s, double end_s) {
 
 TEST(SimFaults, ShortSensorSilenceHoldsThenRecovers) {
   const std::string file = write_temp("short.toml", silence_scenario(1.0, 1.05));
-  const SimResult r = sim("--scenario '" + file + "' --no-plots");
+  const SimResult r = sim({"--scenario", file, "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_string(r.summary, "reaction"), "hold");
-  const double detected = json_number(r.summary, "detected_after_ms");
+  EXPECT_EQ(first_fault(r.summary).at("reaction"), "hold");
+  const double detected = number(first_fault(r.summary), "detected_after_ms");
   ASSERT_FALSE(std::isnan(detected));
   EXPECT_LE(detected, 50);
-  EXPECT_FALSE(std::isnan(json_number(r.summary, "recovered_at_s")));
-  EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
+  EXPECT_FALSE(std::isnan(number(first_fault(r.summary), "recovered_at_s")));
+  EXPECT_EQ(number(first_fault(r.summary), "driven_while_not_running_periods"), 0);
 }
 
 TEST(SimFaults, LongSensorSilenceLatchesFaultAndTheBoomStops) {
   const std::string file = write_temp("long.toml", silence_scenario(1.0, 2.5));
-  const SimResult r = sim("--scenario '" + file + "' --no-plots");
+  const SimResult r = sim({"--scenario", file, "--no-plots"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_string(r.summary, "ecu_final_mode"), "fault");
-  EXPECT_EQ(json_string(r.summary, "reaction"), "hold->fault");
+  EXPECT_EQ(r.summary.at("ecu_final_mode"), "fault");
+  EXPECT_EQ(first_fault(r.summary).at("reaction"), "hold->fault");
   // HOLD lasts [control.fault] hold_max (0.5 s) before the latch.
-  EXPECT_LE(json_number(r.summary, "detected_after_ms"), 50);
-  EXPECT_TRUE(std::isnan(json_number(r.summary, "recovered_at_s")));  // latched: needs a reset
-  EXPECT_EQ(json_number(r.summary, "driven_while_not_running_periods"), 0);
+  EXPECT_LE(number(first_fault(r.summary), "detected_after_ms"), 50);
+  EXPECT_TRUE(std::isnan(number(first_fault(r.summary), "recovered_at_s")));  // latched: needs a reset
+  EXPECT_EQ(number(first_fault(r.summary), "driven_while_not_running_periods"), 0);
 }
 
 // The machine file's fault times are seconds: at 100 Hz the ECU holds, recovers and
@@ -216,18 +211,22 @@ TEST(SimFaults, TheLoopRateChangesNoReactionTime) {
   const std::string long_file = write_temp("rate_long.toml", silence_scenario(1.0, 1.7));
   for (const char* rate : {"1000", "100"}) {
     // Computed torque: the file's PD gains are tuned for 1 kHz.
-    const std::string args = std::string(" --no-plots --controller computed-torque --rate ") + rate;
-    const SimResult s = sim("--scenario '" + short_file + "'" + args);
+    const std::vector<std::string> args = {"--no-plots", "--controller", "computed-torque", "--rate", rate};
+    std::vector<std::string> short_args = args;
+    short_args.insert(short_args.end(), {"--scenario", short_file});
+    const SimResult s = sim(short_args);
     ASSERT_EQ(s.exit_code, 0) << s.err;
-    EXPECT_EQ(json_string(s.summary, "reaction"), "hold") << rate << " Hz";
-    EXPECT_LE(json_number(s.summary, "detected_after_ms"), 10.0) << rate << " Hz: stale_after is 10 ms";
-    const double recovered = json_number(s.summary, "recovered_at_s");
+    EXPECT_EQ(first_fault(s.summary).at("reaction"), "hold") << rate << " Hz";
+    EXPECT_LE(number(first_fault(s.summary), "detected_after_ms"), 10.0) << rate << " Hz: stale_after is 10 ms";
+    const double recovered = number(first_fault(s.summary), "recovered_at_s");
     EXPECT_GE(recovered, 1.2) << rate << " Hz";
     EXPECT_LE(recovered, 1.2 + 0.005 + 0.01 + 1e-9) << rate << " Hz: recover_valid_time 5 ms, one period";
-    const SimResult l = sim("--scenario '" + long_file + "'" + args);
+    std::vector<std::string> long_args = args;
+    long_args.insert(long_args.end(), {"--scenario", long_file});
+    const SimResult l = sim(long_args);
     ASSERT_EQ(l.exit_code, 0) << l.err;
-    EXPECT_EQ(json_string(l.summary, "reaction"), "hold->fault") << rate << " Hz: hold_max is 0.5 s";
-    EXPECT_EQ(json_string(l.summary, "ecu_final_mode"), "fault") << rate << " Hz";
+    EXPECT_EQ(first_fault(l.summary).at("reaction"), "hold->fault") << rate << " Hz: hold_max is 0.5 s";
+    EXPECT_EQ(l.summary.at("ecu_final_mode"), "fault") << rate << " Hz";
   }
 }
 
@@ -246,18 +245,19 @@ std::string sensors_scenario(double payload_kg, double bias_Nm) {
 }
 
 TEST(SimScenarioFile, SensorsTableReachesTheSimulatedSensors) {
-  const SimResult empty = sim("--scenario '" + write_temp("sensors0.toml", sensors_scenario(0, 0)) + "' --no-plots");
+  const SimResult empty = sim({"--scenario", write_temp("sensors0.toml", sensors_scenario(0, 0)), "--no-plots"});
   ASSERT_EQ(empty.exit_code, 0) << empty.err;
-  const std::regex bias_re("\"effort_sensors\":\\{\"noise_std\":\\[0,0,0,0,0\\],\"bias\":\\[0,0,0,0,0\\]");
-  EXPECT_TRUE(std::regex_search(empty.summary, bias_re)) << empty.summary;
-  EXPECT_NEAR(json_number(empty.summary, "payload_estimate_kg"), 0.0, 0.5);
+  const std::vector<double> zeros(5, 0.0);
+  EXPECT_EQ(numbers(empty.summary.at("effort_sensors").at("noise_std")), zeros) << empty.summary;
+  EXPECT_EQ(numbers(empty.summary.at("effort_sensors").at("bias")), zeros) << empty.summary;
+  EXPECT_NEAR(number(empty.summary, "payload_estimate_kg"), 0.0, 0.5);
   double estimate[3];
   const double bias[3] = {-2000, 0, 2000};
   for (int k = 0; k < 3; ++k) {
-    const SimResult r = sim("--scenario '" + write_temp("sensors_b.toml", sensors_scenario(159, bias[k])) + "' --no-plots");
+    const SimResult r = sim({"--scenario", write_temp("sensors_b.toml", sensors_scenario(159, bias[k])), "--no-plots"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(json_number(r.summary, "payload_estimate_valid"), 1) << bias[k];
-    estimate[k] = json_number(r.summary, "payload_estimate_kg");
+    EXPECT_EQ(r.summary.at("payload_estimate_valid"), true) << bias[k];
+    estimate[k] = number(r.summary, "payload_estimate_kg");
   }
   EXPECT_NEAR(estimate[1], 159.0, 3.0);
   EXPECT_GT(estimate[2] - estimate[1], 10.0) << "a positive effort bias weighs more";
@@ -278,7 +278,7 @@ TEST(SimScenarioFile, BadSensorsAreRefusedWithTheKey) {
   };
   for (const auto& c : cases) {
     const std::string file = write_temp("bad_sensors.toml", base + c.line + "\n");
-    const SimResult r = sim("--scenario '" + file + "' --no-plots");
+    const SimResult r = sim({"--scenario", file, "--no-plots"});
     EXPECT_EQ(r.exit_code, 2) << c.line;
     EXPECT_NE(r.err.find(file + ":5: " + c.message), std::string::npos) << c.line << "\nstderr: " << r.err;
   }
@@ -301,7 +301,7 @@ TEST(SimScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   };
   for (const Case& c : cases) {
     const std::string file = write_temp("bad.toml", c.text);
-    const auto res = run_cli("sim --no-plots --out '" + unique_temp("bad") + "' --scenario '" + file + "'");
+    const auto res = run_cli({"sim", "--no-plots", "--out", unique_temp("bad"), "--scenario", file});
     EXPECT_EQ(res.exit_code, 2) << c.text;
     EXPECT_TRUE(std::regex_search(res.err, std::regex(c.expect))) << c.text << "\nstderr: " << res.err;
   }
@@ -309,18 +309,20 @@ TEST(SimScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
 
 TEST(SimScenarioFile, PosesOutsideTheJointLimitsAreRefused) {
   const std::string file = write_temp("limits.toml", "duration = 2.0\nstart = [0, 2.0, 0, 0, 0]\n");
-  const auto res = run_cli("sim --no-plots --out '" + unique_temp("lim") + "' --scenario '" + file + "'");
+  const auto res = run_cli({"sim", "--no-plots", "--out", unique_temp("lim"), "--scenario", file});
   EXPECT_EQ(res.exit_code, 2);
   EXPECT_NE(res.err.find("start"), std::string::npos) << res.err;
   EXPECT_NE(res.err.find("outside the joint's limits"), std::string::npos) << res.err;
 }
 
 TEST(SimArguments, BadArgumentsExitTwoWithTheOptionNamed) {
-  for (const char* args : {"--scenario nowhere", "--controller bang", "--rate 0", "--duration -1",
-                           "--integrator euler", "--bogus 1"}) {
-    const auto res = run_cli(std::string("sim --no-plots --out '") + unique_temp("args") + "' " + args);
-    EXPECT_EQ(res.exit_code, 2) << args;
-    EXPECT_FALSE(res.err.empty()) << args;
+  const std::pair<const char*, const char*> bad[] = {{"--scenario", "nowhere"}, {"--controller", "bang"},
+                                                     {"--rate", "0"},          {"--duration", "-1"},
+                                                     {"--integrator", "euler"}, {"--bogus", "1"}};
+  for (const auto& [option, value] : bad) {
+    const auto res = run_cli({"sim", "--no-plots", "--out", unique_temp("args"), option, value});
+    EXPECT_EQ(res.exit_code, 2) << option << " " << value;
+    EXPECT_FALSE(res.err.empty()) << option << " " << value;
   }
 }
 

@@ -8,17 +8,18 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
+#include "json_read.hpp"
 #include "run_cli.hpp"
 
 namespace {
 
+using boomrt::test::parse_json;
 using boomrt::test::read_file;
 using boomrt::test::run_cli;
 using boomrt::test::unique_temp;
 using boomrt::test::write_temp;
-using nlohmann::json;
+using json = boomrt::test::Json;
 
 constexpr double kNoiseStd = 0.01 * M_PI / 180.0;  // the simulated sensor's, per axis
 
@@ -37,13 +38,15 @@ struct SimOutcome {
   std::string dir;
 };
 
-SimOutcome run(const std::string& scenario_text, const std::string& extra = "") {
+SimOutcome run(const std::string& scenario_text, const std::vector<std::string>& extra = {}) {
   SimOutcome r;
   const std::string file = write_temp("tilt.toml", scenario_text);
   r.dir = unique_temp("tilt_out");
-  const auto res = run_cli("sim --scenario '" + file + "' --out '" + r.dir + "' --no-plots --json " + extra);
+  std::vector<std::string> args = {"sim", "--scenario", file, "--out", r.dir, "--no-plots", "--json"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto res = run_cli(args);
   EXPECT_EQ(res.exit_code, 0) << res.err;
-  r.summary = json::parse(res.out.empty() ? "{}" : res.out);
+  r.summary = parse_json(res.out);
   return r;
 }
 
@@ -123,7 +126,7 @@ INSTANTIATE_TEST_SUITE_P(SimTilt, SlopeSigns,
 TEST(SimTilt, OnASlopeTheBoomSettlesOnlyWithTheTiltSensor) {
   const std::string scenario = slope_scenario(0.0872664626, 0.0, "", 10.0);  // settles in about 6 s
   const SimOutcome with = run(scenario);
-  const SimOutcome without = run(scenario, "--config '" + machine_without_tilt_sensor() + "'");
+  const SimOutcome without = run(scenario, {"--config", machine_without_tilt_sensor()});
   ASSERT_TRUE(with.summary["settling_time_s"].is_number()) << with.summary.dump();
   EXPECT_TRUE(without.summary["settling_time_s"].is_null());
   EXPECT_TRUE(without.summary["attitude_estimate_rad"].is_null());
