@@ -9,6 +9,7 @@
 #include "boomrt/control/joint_control.hpp"
 #include "boomrt/control/joint_estimator.hpp"
 #include "boomrt/control/reference_generator.hpp"
+#include "boom_plant.hpp"
 #include "paper_boom.hpp"
 
 namespace boomrt::test {
@@ -41,8 +42,11 @@ struct LoopResult {
 inline LoopResult run_loop(const VecN<double, 4>& q_start, const VecN<double, 4>& q_set,
                            const LoopOptions& opt) {
   constexpr double dt = 1e-3;
-  BoomPlant plant;
-  build_model(paper_boom_params(), plant.model);
+  Model<double, 4> model;
+  build_model(paper_boom_params(), model);
+  BoomPlant<4> plant;
+  plant.model = &model;
+  plant.base = BaseMotion<double>::fixed(model.gravity_mps2);
   plant.q = q_start;
   Data<double, 4> ctrl_data;
   const control::PdGains<double, 4>& pd = opt.pd;
@@ -88,10 +92,10 @@ inline LoopResult run_loop(const VecN<double, 4>& q_start, const VecN<double, 4>
       case Law::kPd: tau = control::pd_effort(pd, q_ref, qd_ref, q, qd); break;
       case Law::kPdGravity:
         tau = control::pd_gravity_effort(pd, q_ref, qd_ref, q, qd,
-                                         gravity_torques(plant.model, ctrl_data, q));
+                                         gravity_torques(model, ctrl_data, q));
         break;
       case Law::kComputedTorque:
-        tau = control::computed_torque_effort(ct, plant.model, ctrl_data, q_ref, qd_ref, qdd_ref, q, qd);
+        tau = control::computed_torque_effort(ct, model, ctrl_data, q_ref, qd_ref, qdd_ref, q, qd);
         break;
     }
     const auto cmd = control::saturate_effort(tau, effort_max, ec);

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's 4-joint boom (turntable, lower boom, upper boom, bucket) with the
 // default machine's geometry and bodies (config/f450_boom.toml without the
-// extension, i.e. config/paper_4joint.toml), and a fixed-step plant for closed-loop tests.
+// extension, i.e. config/paper_4joint.toml).
 #include <cmath>
 
 #include "boomrt/dynamics/boom.hpp"
@@ -60,32 +60,5 @@ inline ModelParams<double, 5> default_boom_params() {
   p.gravity_mps2 = p4.gravity_mps2;
   return p;
 }
-
-// The boom as a plant: RK4 over forward dynamics with the effort held for one step.
-struct BoomPlant {
-  Model<double, 4> model{};
-  Data<double, 4> data{};
-  VecN<double, 4> q = VecN<double, 4>::Zero();
-  VecN<double, 4> qd = VecN<double, 4>::Zero();
-
-  VecN<double, 4> accel(const VecN<double, 4>& qq, const VecN<double, 4>& vv,
-                        const VecN<double, 4>& tau) {
-    forward_dynamics(model, data, qq, vv, tau);
-    return data.qdd;
-  }
-
-  void step(const VecN<double, 4>& tau, double dt) {
-    const VecN<double, 4> k1v = qd;
-    const VecN<double, 4> k1a = accel(q, qd, tau);
-    const VecN<double, 4> k2v = qd + 0.5 * dt * k1a;
-    const VecN<double, 4> k2a = accel(q + 0.5 * dt * k1v, k2v, tau);
-    const VecN<double, 4> k3v = qd + 0.5 * dt * k2a;
-    const VecN<double, 4> k3a = accel(q + 0.5 * dt * k2v, k3v, tau);
-    const VecN<double, 4> k4v = qd + dt * k3a;
-    const VecN<double, 4> k4a = accel(q + dt * k3v, k4v, tau);
-    q += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
-    qd += dt / 6.0 * (k1a + 2.0 * k2a + 2.0 * k3a + k4a);
-  }
-};
 
 }  // namespace boomrt::test

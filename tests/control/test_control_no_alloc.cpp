@@ -16,8 +16,10 @@ using namespace boomrt::control;
 
 TEST(ControlNoAlloc, HundredThousandTicks) {
   constexpr double dt = 1e-3;
-  boomrt::test::BoomPlant plant;
-  ASSERT_TRUE(boomrt::build_model(boomrt::test::paper_boom_params(), plant.model).ok());
+  boomrt::Model<double, 4> model;
+  ASSERT_TRUE(boomrt::build_model(boomrt::test::paper_boom_params(), model).ok());
+  boomrt::test::BoomPlant<4> plant;
+  plant.model = &model;
   plant.q = boomrt::test::sim1_start();
   boomrt::Data<double, 4> data;
   JointEstimator<double, 4> est;
@@ -65,12 +67,12 @@ TEST(ControlNoAlloc, HundredThousandTicks) {
       const auto& x = est.state();
       Vec4 tau = Vec4::Zero();
       if ((k / 20000) % 2 == 0) {
-        tau = pd_gravity_effort(pd, s.q, s.qd, x.q, x.qd, boomrt::gravity_torques(plant.model, data, x.q));
+        tau = pd_gravity_effort(pd, s.q, s.qd, x.q, x.qd, boomrt::gravity_torques(model, data, x.q));
       } else {
-        tau = computed_torque_effort(ct, plant.model, data, s.q, s.qd, s.qdd, x.q, x.qd);
+        tau = computed_torque_effort(ct, model, data, s.q, s.qd, s.qdd, x.q, x.qd);
       }
       const auto cmd = saturate_effort(tau, effort_max, ec);
-      plant.step(fo.actuation == Actuation::kNone ? Vec4(boomrt::gravity_torques(plant.model, data, plant.q)) : cmd.effort, dt);
+      plant.step(fo.actuation == Actuation::kNone ? Vec4(boomrt::gravity_torques(model, data, plant.q)) : cmd.effort, dt);
       checksum += cmd.effort[0];
     }
     allocations = scope.allocations();

@@ -15,7 +15,7 @@
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
 #include "boomrt/truck/build_truck.hpp"
-#include "closed_loop_plant.hpp"
+#include "boom_plant.hpp"
 
 namespace boomrt::test {
 namespace {

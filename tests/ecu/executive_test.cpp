@@ -10,7 +10,7 @@
 #include "alloc_counter.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
-#include "closed_loop_plant.hpp"
+#include "boom_plant.hpp"
 
 namespace boomrt::test {
 namespace {

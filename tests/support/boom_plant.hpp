@@ -1,8 +1,8 @@
 #pragma once
-// A boom plant for closing the executive's loop in tests: the core's forward
-// dynamics integrated with RK4 at the tick (fixed base, gravity along the slope),
-// efforts applied in kEffort mode, joints locked by their load-holding valves in
-// kHold and kDisabled, encoders quantised.
+// The boom as the plant of the tests' closed loops: the core's forward dynamics
+// integrated by classic RK4 with the effort held over the step (fixed base, gravity
+// along the slope it is given), encoders quantised. In the actuator modes other than
+// effort the load-holding valves lock every joint.
 #include <cmath>
 
 #include "boomrt/can/joint_commands.hpp"
@@ -24,11 +24,8 @@ struct BoomPlant {
     return data.qdd;
   }
 
-  void step(const VecN<double, N>& effort, can::CommandMode mode, double dt) {
-    if (mode != can::CommandMode::kEffort) {
-      qd.setZero();  // locked
-      return;
-    }
+  // One step of dt with the joints driven by effort.
+  void step(const VecN<double, N>& effort, double dt) {
     const VecN<double, N> a1 = accel(q, qd, effort);
     const VecN<double, N> a2 = accel(q + 0.5 * dt * qd, qd + 0.5 * dt * a1, effort);
     const VecN<double, N> a3 = accel(q + 0.5 * dt * (qd + 0.5 * dt * a1), qd + 0.5 * dt * a2, effort);
@@ -37,6 +34,16 @@ struct BoomPlant {
     qd += dt / 6.0 * (a1 + 2 * a2 + 2 * a3 + a4);
   }
 
+  // One step of dt in the actuators' mode: driven in effort mode, locked otherwise.
+  void step(const VecN<double, N>& effort, can::CommandMode mode, double dt) {
+    if (mode != can::CommandMode::kEffort) {
+      qd.setZero();
+      return;
+    }
+    step(effort, dt);
+  }
+
+  // What the encoders report.
   VecN<double, N> measured() const {
     VecN<double, N> m;
     for (int i = 0; i < N; ++i) m[i] = std::round(q[i] / quantum) * quantum;
