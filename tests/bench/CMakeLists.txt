@@ -25,7 +25,8 @@ target_include_directories(boomrt-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PR
 
 # boomrt-callcount: one function K times, for callgrind instruction counts per call.
 add_executable(boomrt-callcount callcount/boomrt_callcount.cpp)
-target_include_directories(boomrt-callcount PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/core)
+target_include_directories(boomrt-callcount PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests/core
+                           ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(boomrt-callcount PRIVATE boomrt::core boomrt::machine_file)
 target_compile_definitions(boomrt-callcount PRIVATE BOOMRT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(orocos_kdl_FOUND)

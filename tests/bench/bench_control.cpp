@@ -8,7 +8,7 @@
 #include <array>
 #include <cmath>
 
-#include "../control/paper_boom.hpp"
+#include "shipped_machines.hpp"
 #include "boomrt/control/default_gains.hpp"
 #include "boomrt/control/effort_saturation.hpp"
 #include "boomrt/control/envelope_protection.hpp"

@@ -10,7 +10,7 @@
 #include "boomrt/control/joint_estimator.hpp"
 #include "boomrt/control/reference_generator.hpp"
 #include "boom_plant.hpp"
-#include "paper_boom.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 

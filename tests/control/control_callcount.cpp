@@ -18,7 +18,7 @@
 #include "boomrt/control/joint_control.hpp"
 #include "boomrt/control/joint_estimator.hpp"
 #include "boomrt/control/reference_generator.hpp"
-#include "paper_boom.hpp"
+#include "shipped_machines.hpp"
 
 namespace {
 

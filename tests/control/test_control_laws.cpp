@@ -7,7 +7,7 @@
 #include "boomrt/control/default_gains.hpp"
 #include "boomrt/control/effort_saturation.hpp"
 #include "boomrt/control/joint_control.hpp"
-#include "paper_boom.hpp"
+#include "shipped_machines.hpp"
 
 namespace {
 

@@ -1,6 +1,5 @@
 #pragma once
-// Booms for the core tests: the shipped configurations (loaded through the real
-// config loader) and random chains with products of inertia, oblique prismatic
+// Booms for the core tests: the shipped configurations (shipped_machines.hpp) and random chains with products of inertia, oblique prismatic
 // axes and every D-H parameter non-zero.
 #include <gtest/gtest.h>
 
@@ -11,23 +10,9 @@
 #include <Eigen/Geometry>
 
 #include "boomrt/dynamics/boom.hpp"
-#include "boomrt/machine_file/machine_config.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
-
-inline std::string source_path(const std::string& rel) { return std::string(BOOMRT_SOURCE_DIR) + "/" + rel; }
-
-template <int N>
-ModelParams<double, N> shipped_params(const std::string& rel) {
-  config::MachineConfig<N> cfg;
-  config::ConfigError err;
-  const bool ok = config::load_machine<N>(source_path(rel), cfg, err);
-  EXPECT_TRUE(ok) << err.to_string();
-  return cfg.boom;
-}
-
-inline ModelParams<double, 5> default_params() { return shipped_params<5>("config/f450_boom.toml"); }
-inline ModelParams<double, 4> paper_params() { return shipped_params<4>("config/paper_4joint.toml"); }
 
 template <int N>
 Model<double, N> make(const ModelParams<double, N>& p) {

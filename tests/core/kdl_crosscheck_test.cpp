@@ -46,13 +46,13 @@ double worst_rnea_error(const ModelParams<double, N>& p, const Vec3<double>& g, 
 }
 
 TEST(KdlCrossCheck, DefaultBoomJointForcesMatchKdlOn1000States) {
-  const double err = worst_rnea_error(default_params(), Vec3<double>(0, 0, -9.80665), 1);
+  const double err = worst_rnea_error(default_boom_params(), Vec3<double>(0, 0, -9.80665), 1);
   RecordProperty("worst_relative_error", std::to_string(err));
   EXPECT_LE(err, kTol);
 }
 
 TEST(KdlCrossCheck, PaperFourJointBoomMatchesKdl) {
-  EXPECT_LE(worst_rnea_error(paper_params(), Vec3<double>(0, 0, -9.80665), 2), kTol);
+  EXPECT_LE(worst_rnea_error(paper_boom_params(), Vec3<double>(0, 0, -9.80665), 2), kTol);
 }
 
 TEST(KdlCrossCheck, ChainsWithProductsOfInertiaAndObliquePrismaticMatchKdl) {
@@ -68,7 +68,7 @@ TEST(KdlCrossCheck, GravityAlongASlopeMatchesKdl) {
   // A truck rolled 6 degrees and pitched -4 degrees, boom mounted at yaw 0.7 rad.
   const Vec3<double> g = gravity_in_frame0(9.80665, 0.1047, -0.0698, 0.7);
   EXPECT_NEAR(g.norm(), 9.80665, 1e-12);
-  EXPECT_LE(worst_rnea_error(default_params(), g, 4), kTol);
+  EXPECT_LE(worst_rnea_error(default_boom_params(), g, 4), kTol);
 }
 
 // Worst relative errors of boomrt's joint forces and mount wrench against KDL on a
@@ -131,7 +131,7 @@ BaseErrors worst_errors_with_virtual_base(const ModelParams<double, 5>& p, const
 }
 
 TEST(KdlCrossCheck, MovingBaseMatchesKdlWithVirtualBaseJoints) {
-  const BaseErrors err = worst_errors_with_virtual_base(default_params(), Vec3<double>(0.3, -0.2, -9.7), true, 5);
+  const BaseErrors err = worst_errors_with_virtual_base(default_boom_params(), Vec3<double>(0.3, -0.2, -9.7), true, 5);
   EXPECT_LE(err.tau, kTol);
   EXPECT_LE(err.mount, kTol);
 }
@@ -174,7 +174,7 @@ TEST(KdlCrossCheck, ChainsMixingEveryJointShapeMatchKdl) {
 TEST(KdlCrossCheck, MassMatrixCoriolisAndGravityMatchKdlDynParam) {
   std::mt19937_64 rng(6);
   for (int chain = 0; chain < 3; ++chain) {
-    const ModelParams<double, 5> p = chain == 0 ? default_params() : random_params<5>(rng, chain);
+    const ModelParams<double, 5> p = chain == 0 ? default_boom_params() : random_params<5>(rng, chain);
     const Model<double, 5> m = make(p);
     Data<double, 5> data;
     KDL::Chain kchain = kdl_chain(p);

@@ -27,7 +27,7 @@ Vec3<double> vee(const Mat3<double>& w) { return Vec3<double>(w(2, 1), w(0, 2), 
 TEST(MomentumBalance, MountWrenchEqualsWeightMinusMomentumRate) {
   for (int which = 0; which < 2; ++which) {
     std::mt19937_64 rng(20 + static_cast<unsigned>(which));
-    const ModelParams<double, 5> p = which == 0 ? default_params() : random_params<5>(rng, 3);
+    const ModelParams<double, 5> p = which == 0 ? default_boom_params() : random_params<5>(rng, 3);
     const Model<double, 5> m = make(p);
     Data<double, 5> data;
     const Vec3<double> g(0, 0, -p.gravity_mps2);
@@ -81,7 +81,7 @@ TEST(MomentumBalance, MountWrenchEqualsWeightMinusMomentumRate) {
 }
 
 TEST(MomentumBalance, CgWrenchMovesTheMountWrenchByTheFullOffset) {
-  const ModelParams<double, 5> p = default_params();
+  const ModelParams<double, 5> p = default_boom_params();
   const Model<double, 5> m = make(p);
   Data<double, 5> data;
   VecN<double, 5> q;

@@ -13,7 +13,7 @@ constexpr int kCalls = 100000;
 class NoAllocation : public ::testing::Test {
  protected:
   void SetUp() override {
-    model_ = make(default_params());
+    model_ = make(default_boom_params());
     q_ << 0.1, 0.4, 0.3, 0.5, 0.2;
     qd_ << 0.2, -0.1, 0.3, 0.1, -0.2;
     qdd_ << 0.5, 0.2, -0.4, 0.3, 0.1;

@@ -18,7 +18,7 @@ std::vector<ModelParams<double, N>> chains();
 template <>
 std::vector<ModelParams<double, 5>> chains<5>() {
   std::mt19937_64 rng(40);
-  return {default_params(), random_params<5>(rng, 1), random_params<5>(rng, 3)};
+  return {default_boom_params(), random_params<5>(rng, 1), random_params<5>(rng, 3)};
 }
 
 TEST(Properties, MassMatrixIsSymmetricPositiveDefinite) {
@@ -109,7 +109,7 @@ TEST(Properties, GravityTorquesAreTheGradientOfPotentialEnergy) {
 }
 
 TEST(Properties, FreeMotionWithoutGravityConservesEnergyUnderRk4) {
-  const ModelParams<double, 5> p = default_params();
+  const ModelParams<double, 5> p = default_boom_params();
   const Model<double, 5> m = make(p);
   Data<double, 5> data;
   BaseMotion<double> base;
@@ -151,7 +151,7 @@ TEST(Properties, FreeMotionWithoutGravityConservesEnergyUnderRk4) {
 }
 
 TEST(Properties, FloatModelTracksTheDoubleModel) {
-  const ModelParams<double, 5> pd = default_params();
+  const ModelParams<double, 5> pd = default_boom_params();
   ModelParams<float, 5> pf;
   for (std::size_t i = 0; i < 5; ++i) {
     const JointParams<double>& j = pd.joints[i];

@@ -130,15 +130,15 @@ void round_trips(const Model<double, N>& m, std::uint64_t seed) {
 }
 
 TEST(TipKinematics, DefaultBoomClosedFormMatchesForwardKinematicsAndNewton) {
-  round_trips<5>(make<5>(default_params()), 11);
+  round_trips<5>(make<5>(default_boom_params()), 11);
 }
 
 TEST(TipKinematics, PaperBoomWithoutTelescopeMatchesForwardKinematicsAndNewton) {
-  round_trips<4>(make<4>(paper_params()), 12);
+  round_trips<4>(make<4>(paper_boom_params()), 12);
 }
 
 TEST(TipKinematics, ATargetBeyondTheReachIsUnreachableOnEveryBranch) {
-  const Model<double, 5> m = make<5>(default_params());
+  const Model<double, 5> m = make<5>(default_boom_params());
   TipChain<double, 5> chain;
   ASSERT_EQ(chain.configure(m), TipChainError::kOk);
   VecN<double, 5> q;
@@ -151,7 +151,7 @@ TEST(TipKinematics, ATargetBeyondTheReachIsUnreachableOnEveryBranch) {
 }
 
 TEST(TipKinematics, AChainOutOfThePlaneIsRefused) {
-  ModelParams<double, 5> p = default_params();
+  ModelParams<double, 5> p = default_boom_params();
   p.joints[2].dh.d_m = 0.2;  // the upper boom offset sideways
   const Model<double, 5> m = make<5>(p);
   TipChain<double, 5> chain;

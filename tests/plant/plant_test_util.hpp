@@ -1,5 +1,5 @@
 #pragma once
-// The default boom (tests/truck/default_boom.hpp, config/f450_boom.toml) and truck for
+// The default boom (config/f450_boom.toml, shipped_machines.hpp) and truck for
 // the plant tests, plus variants: undamped truck, scaled truck, wide joint limits.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/sim/boom_truck_plant.hpp"
 #include "boomrt/truck/truck.hpp"
-#include "default_boom.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 

@@ -5,7 +5,7 @@
 
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/truck/truck.hpp"
-#include "default_boom.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 

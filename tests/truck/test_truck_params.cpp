@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "boomrt/truck/truck.hpp"
+#include "shipped_machines.hpp"
 
 namespace bt = boomrt::truck;
 
@@ -14,6 +16,30 @@ TEST(TruckParams, DefaultTruckIsValid) {
   EXPECT_EQ(bt::check_truck(bt::default_truck<double>(), &where), bt::TruckError::kOk);
   EXPECT_EQ(where, bt::TruckField::kNone);
   EXPECT_EQ(bt::check_truck(bt::default_truck<float>(), nullptr), bt::TruckError::kOk);
+}
+
+// The truck tests use core's default truck (it needs no loader); it must be the
+// default machine file's truck, field by field.
+TEST(TruckParams, DefaultTruckIsTheDefaultMachineFilesTruck) {
+  const bt::TruckParams<double> core = bt::default_truck<double>();
+  const bt::TruckParams<double> file = boomrt::test::default_machine().truck;
+  EXPECT_EQ(core.sprung_mass_kg, file.sprung_mass_kg);
+  EXPECT_EQ(core.cg_to_front_axle_m, file.cg_to_front_axle_m);
+  EXPECT_EQ(core.cg_to_rear_axle_m, file.cg_to_rear_axle_m);
+  EXPECT_EQ(core.cg_height_m, file.cg_height_m);
+  EXPECT_EQ(core.roll_inertia_kgm2, file.roll_inertia_kgm2);
+  EXPECT_EQ(core.pitch_inertia_kgm2, file.pitch_inertia_kgm2);
+  EXPECT_EQ(core.gravity_mps2, file.gravity_mps2);
+  const std::pair<const bt::AxleParams<double>*, const bt::AxleParams<double>*> axles[] = {
+      {&core.front, &file.front}, {&core.rear, &file.rear}};
+  for (const auto& [c, f] : axles) {
+    EXPECT_EQ(c->track_m, f->track_m);
+    EXPECT_EQ(c->unsprung_mass_kg, f->unsprung_mass_kg);
+    EXPECT_EQ(c->spring_rate_Npm, f->spring_rate_Npm);
+    EXPECT_EQ(c->damping_Nspm, f->damping_Nspm);
+    EXPECT_EQ(c->tire_rate_Npm, f->tire_rate_Npm);
+    EXPECT_EQ(c->tire_damping_Nspm, f->tire_damping_Nspm);
+  }
 }
 
 TEST(TruckParams, NamesTheOffendingField) {
