@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <ostream>
 #include <string>
 
 #include "boomrt/machine_file/executive_config.hpp"
@@ -61,79 +62,87 @@ TEST(ConfigErrors, DefaultConfigLoads) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
-TEST(ConfigErrors, MissingKeyNamesTheTableLine) {
-  const std::string text = edited("mass = 250.0                     # (A)\n", "");
-  expect_config_error("missing", text, line_of(text, "[[boom.joints]]", 2), "boom.joints[1].mass", "missing key");
+// One bad machine file: the default file with one edit, and the one line of error
+// the tool must print for it.
+struct BadFile {
+  const char* name;      // the case's (and its temporary file's) name
+  const char* from;      // the default file's text that is replaced; "" appends `to` instead
+  const char* to;
+  int nth;               // which occurrence of `from` (1-based)
+  const char* line_of;   // the reported line is the one holding this text...
+  int line_nth;          // ...in its nth occurrence
+  const char* key;       // the key path the message names
+  const char* message;   // a fragment of the message
+};
+
+void PrintTo(const BadFile& c, std::ostream* os) { *os << c.name; }
+
+const BadFile kBadFiles[] = {
+    // Keys: missing (reported at its table's line), unknown, unknown table.
+    {"missing", "mass = 250.0                     # (A)\n", "", 1, "[[boom.joints]]", 2, "boom.joints[1].mass", "missing key"},
+    {"unknown", "mass = 250.0", "mass = 250.0\nmas = 3.0", 1, "mas = 3.0", 1, "boom.joints[1].mas", "unknown key"},
+    {"unknown_table", "", "\n[trailer]\nmass = 1.0\n", 1, "[trailer]", 1, "trailer", "unknown key"},
+    // Values: type, finiteness, sign, inertia, axis, limits, vector lengths.
+    {"wrong_type", "mass = 250.0", "mass = \"heavy\"", 1, "mass = \"heavy\"", 1, "boom.joints[1].mass", "expected a number, got a string"},
+    {"nan", "a = 2.534", "a = nan", 1, "a = nan", 1, "boom.joints[2].a", "not finite"},
+    {"inf", "sprung_mass = 5000.0", "sprung_mass = inf", 1, "sprung_mass = inf", 1, "truck.sprung_mass", "not finite"},
+    {"negative_mass", "mass = 180.0", "mass = -180.0", 1, "mass = -180.0", 1, "boom.joints[2].mass", "must be positive"},
+    {"zero_mass", "mass = 180.0", "mass = 0", 1, "mass = 0", 1, "boom.joints[2].mass", "must be positive"},
+    {"not_pd", "inertia = [2.8125, 135.18, 135.18]", "inertia = [2.8125, -135.18, 135.18]", 1, "inertia = [2.8125, -135.18", 1, "boom.joints[1].inertia", "not positive definite"},
+    // Six values whose products of inertia make the tensor indefinite.
+    {"not_pd6", "inertia = [2.8125, 135.18, 135.18]", "inertia = [10, 10, 10, 20, 0, 0]", 1, "inertia = [10, 10, 10, 20", 1, "boom.joints[1].inertia", "not positive definite"},
+    {"triangle", "inertia = [2.8125, 135.18, 135.18]", "inertia = [1.0, 1.0, 135.18]", 1, "inertia = [1.0, 1.0, 135.18]", 1, "boom.joints[1].inertia", "triangle inequality"},
+    {"axis", "axis = [1.0, 0.0, 0.0]", "axis = [0.0, 0.0, 0.0]", 1, "axis = [0.0, 0.0, 0.0]", 1, "boom.joints[3].axis", "zero length"},
+    {"limits", "limits = [0.0, 1.2]", "limits = [1.2, 0.0]", 1, "limits = [1.2, 0.0]", 1, "boom.joints[3].limits", "min > max"},
+    {"com_len", "com = [1.267, 0.0, 0.0]", "com = [1.267, 0.0]", 1, "com = [1.267, 0.0]", 1, "boom.joints[1].com", "expected 3 numbers, got 2"},
+    {"kp_len", "kp = [95000.0, 85500.0, 62000.0, 40000.0, 37000.0]", "kp = [95000.0, 85500.0]", 1, "kp = [95000.0, 85500.0]", 1, "control.kp", "expected 5 numbers, got 2"},
+    // The truck's tables, key by key.
+    {"rear_track", "track = 1.90", "track = 0.0", 2, "track = 0.0", 1, "truck.rear.track", "must be positive"},
+    {"truck_unknown", "tire_rate = 750.0e3", "tire_rate = 750.0e3\ntyre_rate = 1.0", 1, "tyre_rate = 1.0", 1, "truck.front.tyre_rate", "unknown key"},
+    {"damping", "damping = 12.0e3", "damping = -1.0", 1, "damping = -1.0", 1, "truck.rear.damping", "must not be negative"},
+    {"threshold", "min_load_ratio = 0.10", "min_load_ratio = -0.5", 1, "min_load_ratio = -0.5", 1, "truck.stability.min_load_ratio", "must not be negative"},
+    // Payload and a revolute joint given an axis.
+    {"payload", "mass = 159.0", "mass = -1.0", 1, "mass = -1.0", 1, "boom.payload.mass", "must not be negative"},
+    {"revolute_axis", "theta = 0.0\nlimits = [0.0, 1.5707963267948966]", "theta = 0.0\naxis = [1.0, 0.0, 0.0]\nlimits = [0.0, 1.5707963267948966]", 1, "axis = [1.0, 0.0, 0.0]", 1, "boom.joints[1].axis", "only prismatic joints take an axis"},
+    // The control law: one of the three, a string; booleans are booleans.
+    {"law", "law = \"pd-gravity\"", "law = \"pid\"", 1, "law = \"pid\"", 1, "control.law", "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"pid\""},
+    {"law_type", "law = \"pd-gravity\"", "law = 2", 1, "law = 2", 1, "control.law", "expected a string, got an integer"},
+    {"lean_type", "compensate_truck_lean = true", "compensate_truck_lean = 1", 1, "compensate_truck_lean = 1", 1, "control.compensate_truck_lean", "expected true or false, got an integer"},
+    // Effort limits and the estimator, per joint.
+    {"effort_max", "effort_max = [2.0e5, 2.0e5,", "effort_max = [2.0e5, -1.0,", 1, "effort_max = [2.0e5, -1.0,", 1, "control.effort_max[1]", "must be positive (got -1)"},
+    {"bandwidth", "bandwidth = [50.0, 50.0, 50.0,", "bandwidth = [50.0, 50.0, 0.0,", 1, "bandwidth = [50.0, 50.0, 0.0,", 1, "control.estimator.bandwidth[2]", "must be positive (got 0)"},
+    {"lost_after", "lost_after = 0.05", "lost_after = 0", 1, "lost_after = 0", 1, "control.estimator.lost_after", "must be positive"},
+    {"qd_max", "qd_max = [0.5, 0.5, 0.5, 0.2, 0.5]", "qd_max = [0.5, 0.5, 0.5, 0.2]", 1, "qd_max = [0.5, 0.5, 0.5, 0.2]", 1, "control.reference.qd_max", "expected 5 numbers, got 4"},
+    {"estimator_unknown", "max_step = [0.05,", "max_stepp = [0.05,", 1, "max_stepp", 1, "control.estimator.max_stepp", "unknown key (allowed here: bandwidth, max_step, lost_after, reacquire_after)"},
+    // The input age must be below the estimator's reacquire time.
+    {"input_age_long", "input_max_age = 0.0", "input_max_age = 0.005", 1, "input_max_age = 0.005", 1, "control.fault.input_max_age", "input_max_age (0.005 s) must be below control.estimator.reacquire_after (0.005 s)"},
+    {"input_age_negative", "input_max_age = 0.0", "input_max_age = -0.001", 1, "input_max_age = -0.001", 1, "control.fault.input_max_age", "must not be negative"},
+    // The envelope's warning must exceed its limit.
+    {"envelope", "warning_margin = 0.30", "warning_margin = 0.05", 1, "warning_margin = 0.05", 1, "control.envelope.warning_margin", "warning_margin (0.05) must exceed limit_margin (0.1)"},
+    {"lookahead", "lookahead = 0.5", "lookahead = -0.5", 1, "lookahead = -0.5", 1, "control.envelope.lookahead", "must not be negative"},
+    // Fault times are seconds, and consistent.
+    {"hold_max", "hold_max = 0.5", "hold_max = 0", 1, "hold_max = 0", 1, "control.fault.hold_max", "must be positive"},
+    {"init_valid", "init_valid_time = 0.020", "init_valid_time = 3.0", 1, "init_valid_time = 3.0", 1, "control.fault.init_valid_time", "init_valid_time (3 s) must be below startup_timeout (2 s): RUN could never be reached"},
+    {"overrun_limit", "overrun_limit = 5", "overrun_limit = 5000", 1, "overrun_limit = 5000", 1, "control.fault.overrun_limit", "must be an integer in [1, 4096] (got 5000)"},
+    {"overrun_window", "overrun_window = 1.0", "overrun_window = 5.0", 1, "overrun_window = 5.0", 1, "control.fault.overrun_window", "must be at most 4.096 s"},
+    {"fault_unknown", "hold_max = 0.5", "hold_max = 0.5\nstale_time = 3", 1, "stale_time = 3", 1, "control.fault.stale_time", "unknown key"},
+    {"stale_type", "stale_after = 0.010", "stale_after = \"10 ms\"", 1, "stale_after = \"10 ms\"", 1, "control.fault.stale_after", "got a string"},
+    // A file of the tick-count era is refused with the key's replacement and its value
+    // in seconds at 1 kHz, not as merely unknown.
+    {"stale_ticks", "stale_after = 0.010", "stale_after_ticks = 10", 1, "stale_after_ticks = 10", 1, "control.fault.stale_after_ticks", "thresholds are in seconds now: use stale_after [s] (10 ticks at 1 kHz = 0.01 s)"},
+    {"max_rejects", "lost_after = 0.05", "max_rejects = 50", 1, "max_rejects = 50", 1, "control.estimator.max_rejects", "use lost_after [s] (50 ticks at 1 kHz = 0.05 s)"},
+};
+
+class BadMachineFile : public ::testing::TestWithParam<BadFile> {};
+
+TEST_P(BadMachineFile, IsRefusedWithOneLineNamingTheLineAndTheKey) {
+  const BadFile& c = GetParam();
+  const std::string text = *c.from == '\0' ? read_file(kDefault) + c.to : edited(c.from, c.to, c.nth);
+  expect_config_error(c.name, text, line_of(text, c.line_of, c.line_nth), c.key, c.message);
 }
 
-TEST(ConfigErrors, UnknownKey) {
-  const std::string text = edited("mass = 250.0", "mass = 250.0\nmas = 3.0");
-  expect_config_error("unknown", text, line_of(text, "mas = 3.0"), "boom.joints[1].mas", "unknown key");
-}
-
-TEST(ConfigErrors, UnknownTopLevelTable) {
-  const std::string text = read_file(kDefault) + "\n[trailer]\nmass = 1.0\n";
-  expect_config_error("unknown_table", text, line_of(text, "[trailer]"), "trailer", "unknown key");
-}
-
-TEST(ConfigErrors, WrongType) {
-  const std::string text = edited("mass = 250.0", "mass = \"heavy\"");
-  expect_config_error("wrong_type", text, line_of(text, "mass = \"heavy\""), "boom.joints[1].mass",
-                      "expected a number, got a string");
-}
-
-TEST(ConfigErrors, NonFiniteNumber) {
-  const std::string text = edited("a = 2.534", "a = nan");
-  expect_config_error("nan", text, line_of(text, "a = nan"), "boom.joints[2].a", "not finite");
-  const std::string text2 = edited("sprung_mass = 5000.0", "sprung_mass = inf");
-  expect_config_error("inf", text2, line_of(text2, "sprung_mass = inf"), "truck.sprung_mass", "not finite");
-}
-
-TEST(ConfigErrors, NegativeOrZeroMass) {
-  const std::string text = edited("mass = 180.0", "mass = -180.0");
-  expect_config_error("negative_mass", text, line_of(text, "mass = -180.0"), "boom.joints[2].mass",
-                      "must be positive");
-  const std::string text2 = edited("mass = 180.0", "mass = 0");
-  expect_config_error("zero_mass", text2, line_of(text2, "mass = 0"), "boom.joints[2].mass", "must be positive");
-}
-
-TEST(ConfigErrors, InertiaNotPositiveDefinite) {
-  const std::string text = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [2.8125, -135.18, 135.18]");
-  expect_config_error("not_pd", text, line_of(text, "inertia = [2.8125, -135.18"), "boom.joints[1].inertia",
-                      "not positive definite");
-  // Six values whose products of inertia make the tensor indefinite.
-  const std::string text2 = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [10, 10, 10, 20, 0, 0]");
-  expect_config_error("not_pd6", text2, line_of(text2, "inertia = [10, 10, 10, 20"), "boom.joints[1].inertia",
-                      "not positive definite");
-}
-
-TEST(ConfigErrors, InertiaBreaksTheTriangleInequality) {
-  const std::string text = edited("inertia = [2.8125, 135.18, 135.18]", "inertia = [1.0, 1.0, 135.18]");
-  expect_config_error("triangle", text, line_of(text, "inertia = [1.0, 1.0, 135.18]"), "boom.joints[1].inertia",
-                      "triangle inequality");
-}
-
-TEST(ConfigErrors, ZeroLengthPrismaticAxis) {
-  const std::string text = edited("axis = [1.0, 0.0, 0.0]", "axis = [0.0, 0.0, 0.0]");
-  expect_config_error("axis", text, line_of(text, "axis = [0.0, 0.0, 0.0]"), "boom.joints[3].axis", "zero length");
-}
-
-TEST(ConfigErrors, LimitsWithMinAboveMax) {
-  const std::string text = edited("limits = [0.0, 1.2]", "limits = [1.2, 0.0]");
-  expect_config_error("limits", text, line_of(text, "limits = [1.2, 0.0]"), "boom.joints[3].limits", "min > max");
-}
-
-TEST(ConfigErrors, WrongVectorLength) {
-  const std::string text = edited("com = [1.267, 0.0, 0.0]", "com = [1.267, 0.0]");
-  expect_config_error("com_len", text, line_of(text, "com = [1.267, 0.0]"), "boom.joints[1].com",
-                      "expected 3 numbers, got 2");
-}
-
-TEST(ConfigErrors, GainCountMustMatchTheJoints) {
-  const std::string text = edited("kp = [95000.0, 85500.0, 62000.0, 40000.0, 37000.0]", "kp = [95000.0, 85500.0]");
-  expect_config_error("kp_len", text, line_of(text, "kp = [95000.0, 85500.0]"), "control.kp",
-                      "expected 5 numbers, got 2");
-}
+INSTANTIATE_TEST_SUITE_P(ConfigErrors, BadMachineFile, ::testing::ValuesIn(kBadFiles),
+                         [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.name); });
 
 TEST(ConfigErrors, JointCountDifferentFromTheCompiledN) {
   // The library refuses a file whose joint count is not the compiled N...
@@ -170,106 +179,6 @@ TEST(ConfigErrors, SyntaxErrorAndMissingFile) {
   const CliResult m = dynamics("/nonexistent/boom.toml");
   EXPECT_EQ(m.exit_code, 2);
   EXPECT_NE(m.err.find("/nonexistent/boom.toml: cannot read file"), std::string::npos) << m.err;
-}
-
-TEST(ConfigErrors, TruckTablesAreCheckedKeyByKey) {
-  const std::string text = edited("track = 1.90", "track = 0.0", 2);
-  expect_config_error("rear_track", text, line_of(text, "track = 0.0"), "truck.rear.track", "must be positive");
-  const std::string text2 = edited("tire_rate = 750.0e3", "tire_rate = 750.0e3\ntyre_rate = 1.0");
-  expect_config_error("truck_unknown", text2, line_of(text2, "tyre_rate = 1.0"), "truck.front.tyre_rate",
-                      "unknown key");
-  const std::string text3 = edited("damping = 12.0e3", "damping = -1.0");
-  expect_config_error("damping", text3, line_of(text3, "damping = -1.0"), "truck.rear.damping", "must not be negative");
-  const std::string text4 = edited("min_load_ratio = 0.10", "min_load_ratio = -0.5");
-  expect_config_error("threshold", text4, line_of(text4, "min_load_ratio = -0.5"), "truck.stability.min_load_ratio",
-                      "must not be negative");
-}
-
-TEST(ConfigErrors, NegativePayloadAndRevoluteAxis) {
-  const std::string text = edited("mass = 159.0", "mass = -1.0");
-  expect_config_error("payload", text, line_of(text, "mass = -1.0"), "boom.payload.mass", "must not be negative");
-  const std::string text2 = edited("theta = 0.0\nlimits = [0.0, 1.5707963267948966]",
-                                   "theta = 0.0\naxis = [1.0, 0.0, 0.0]\nlimits = [0.0, 1.5707963267948966]");
-  expect_config_error("revolute_axis", text2, line_of(text2, "axis = [1.0, 0.0, 0.0]"), "boom.joints[1].axis",
-                      "only prismatic joints take an axis");
-}
-
-TEST(ConfigErrors, ControlLawMustBeOneOfTheThree) {
-  const std::string text = edited("law = \"pd-gravity\"", "law = \"pid\"");
-  expect_config_error("law", text, line_of(text, "law = \"pid\""), "control.law",
-                      "expected \"pd\", \"pd-gravity\" or \"computed-torque\", got \"pid\"");
-  const std::string text2 = edited("law = \"pd-gravity\"", "law = 2");
-  expect_config_error("law_type", text2, line_of(text2, "law = 2"), "control.law", "expected a string, got an integer");
-  const std::string text3 = edited("compensate_truck_lean = true", "compensate_truck_lean = 1");
-  expect_config_error("lean_type", text3, line_of(text3, "compensate_truck_lean = 1"), "control.compensate_truck_lean",
-                      "expected true or false, got an integer");
-}
-
-TEST(ConfigErrors, EffortLimitsAndEstimatorPerJoint) {
-  const std::string text = edited("effort_max = [2.0e5, 2.0e5,", "effort_max = [2.0e5, -1.0,");
-  expect_config_error("effort_max", text, line_of(text, "effort_max = [2.0e5, -1.0,"), "control.effort_max[1]",
-                      "must be positive (got -1)");
-  const std::string text2 = edited("bandwidth = [50.0, 50.0, 50.0,", "bandwidth = [50.0, 50.0, 0.0,");
-  expect_config_error("bandwidth", text2, line_of(text2, "bandwidth = [50.0, 50.0, 0.0,"),
-                      "control.estimator.bandwidth[2]", "must be positive (got 0)");
-  const std::string text3 = edited("lost_after = 0.05", "lost_after = 0");
-  expect_config_error("lost_after", text3, line_of(text3, "lost_after = 0"), "control.estimator.lost_after",
-                      "must be positive");
-  const std::string text4 = edited("qd_max = [0.5, 0.5, 0.5, 0.2, 0.5]", "qd_max = [0.5, 0.5, 0.5, 0.2]");
-  expect_config_error("qd_max", text4, line_of(text4, "qd_max = [0.5, 0.5, 0.5, 0.2]"), "control.reference.qd_max",
-                      "expected 5 numbers, got 4");
-  const std::string text5 = edited("max_step = [0.05,", "max_stepp = [0.05,");
-  expect_config_error("estimator_unknown", text5, line_of(text5, "max_stepp"), "control.estimator.max_stepp",
-                      "unknown key (allowed here: bandwidth, max_step, lost_after, reacquire_after)");
-}
-
-TEST(ConfigErrors, InputAgeMustBeBelowTheEstimatorsReacquireTime) {
-  const std::string text = edited("input_max_age = 0.0", "input_max_age = 0.005");
-  expect_config_error("input_age_long", text, line_of(text, "input_max_age = 0.005"), "control.fault.input_max_age",
-                      "input_max_age (0.005 s) must be below control.estimator.reacquire_after (0.005 s)");
-  const std::string text2 = edited("input_max_age = 0.0", "input_max_age = -0.001");
-  expect_config_error("input_age_negative", text2, line_of(text2, "input_max_age = -0.001"),
-                      "control.fault.input_max_age", "must not be negative");
-}
-
-TEST(ConfigErrors, EnvelopeWarningMustExceedTheLimit) {
-  const std::string text = edited("warning_margin = 0.30", "warning_margin = 0.05");
-  expect_config_error("envelope", text, line_of(text, "warning_margin = 0.05"), "control.envelope.warning_margin",
-                      "warning_margin (0.05) must exceed limit_margin (0.1)");
-  const std::string text2 = edited("lookahead = 0.5", "lookahead = -0.5");
-  expect_config_error("lookahead", text2, line_of(text2, "lookahead = -0.5"), "control.envelope.lookahead",
-                      "must not be negative");
-}
-
-TEST(ConfigErrors, FaultTimesAreSecondsAndConsistent) {
-  const std::string text = edited("hold_max = 0.5", "hold_max = 0");
-  expect_config_error("hold_max", text, line_of(text, "hold_max = 0"), "control.fault.hold_max", "must be positive");
-  const std::string text2 = edited("init_valid_time = 0.020", "init_valid_time = 3.0");
-  expect_config_error("init_valid", text2, line_of(text2, "init_valid_time = 3.0"), "control.fault.init_valid_time",
-                      "init_valid_time (3 s) must be below startup_timeout (2 s): RUN could never be reached");
-  const std::string text3 = edited("overrun_limit = 5", "overrun_limit = 5000");
-  expect_config_error("overrun_limit", text3, line_of(text3, "overrun_limit = 5000"), "control.fault.overrun_limit",
-                      "must be an integer in [1, 4096] (got 5000)");
-  const std::string text4 = edited("overrun_window = 1.0", "overrun_window = 5.0");
-  expect_config_error("overrun_window", text4, line_of(text4, "overrun_window = 5.0"), "control.fault.overrun_window",
-                      "must be at most 4.096 s");
-  const std::string text5 = edited("hold_max = 0.5", "hold_max = 0.5\nstale_time = 3");
-  expect_config_error("fault_unknown", text5, line_of(text5, "stale_time = 3"), "control.fault.stale_time",
-                      "unknown key");
-  const std::string text6 = edited("stale_after = 0.010", "stale_after = \"10 ms\"");
-  expect_config_error("stale_type", text6, line_of(text6, "stale_after = \"10 ms\""), "control.fault.stale_after",
-                      "got a string");
-}
-
-// A file of the tick-count era is refused with the key's replacement and its value
-// in seconds at 1 kHz, not as merely unknown.
-TEST(ConfigErrors, TickCountKeysNameTheirReplacementInSeconds) {
-  const std::string text = edited("stale_after = 0.010", "stale_after_ticks = 10");
-  expect_config_error("stale_ticks", text, line_of(text, "stale_after_ticks = 10"), "control.fault.stale_after_ticks",
-                      "thresholds are in seconds now: use stale_after [s] (10 ticks at 1 kHz = 0.01 s)");
-  const std::string text2 = edited("lost_after = 0.05", "max_rejects = 50");
-  expect_config_error("max_rejects", text2, line_of(text2, "max_rejects = 50"), "control.estimator.max_rejects",
-                      "use lost_after [s] (50 ticks at 1 kHz = 0.05 s)");
 }
 
 TEST(ConfigErrors, ControlSubTablesAreOptionalWithDocumentedDefaults) {
