@@ -17,47 +17,26 @@
 #include <string>
 #include <vector>
 
-#include "boomrt/ecu/ecu_node.hpp"
-#include "default_machine.hpp"
-#include "boomrt/machine_file/executive_config.hpp"
-#include "boomrt/machine_file/machine_config.hpp"
-#include "boomrt/machine_file/tilt_sensor_config.hpp"
-#include "boomrt/truck/build_truck.hpp"
+#include "ecu_node_rig.hpp"
 
 namespace boomrt::bench {
 
 class EcuNodeBench {
  public:
-  static constexpr int kJoints = 5;
-  using Node = ecu::EcuNode<double, kJoints>;
+  static constexpr int kJoints = EcuNodeRig::kJoints;
+  using Node = EcuNodeRig::Node;
   using Positions = can::MessageSet<double, kJoints>::Positions;
   static constexpr std::size_t kRingTicks = 1500;
-  static constexpr std::uint64_t kPeriodUs = 1000;
-  static constexpr std::uint64_t kTiltEveryTicks = can::kSsi2Period_us / kPeriodUs;
+  static constexpr std::uint64_t kPeriodUs = EcuNodeRig::kPeriodUs;
+  static constexpr std::uint64_t kTiltEveryTicks = EcuNodeRig::kTiltEveryTicks;
+  static constexpr double kSlope[3] = {0.0, 0.05, -0.08};  // [rad], per set
 
   // set 0..2: three input sets (poses, amplitudes, rates and slopes, as the
   // executive's tick_a|b|c). Aborts on a broken machine file (a benchmark set-up).
-  explicit EcuNodeBench(int set) {
-    config::MachineConfig<kJoints> cfg;
-    load_default_machine(cfg, model_, truck_, "EcuNodeBench");
-    config_ = config::executive_config_from(cfg, model_, 1e-6 * static_cast<double>(kPeriodUs));
-    const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(cfg.tilt);
-    if (!node_.set_tilt_sensor(tilt)) std::abort();
-    if (node_.configure(model_, truck_, config_, addressing_, 0) != ecu::ExecutiveConfigError::kOk) std::abort();
+  explicit EcuNodeBench(int set) : rig_("EcuNodeBench", kSlope[set]) {
     const double offset[3][kJoints] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
     const double amp[3] = {0.01, 0.1, 0.3};
     const double freq[3] = {0.2, 1.0, 2.5};
-    const double slope[3] = {0.0, 0.05, -0.08};
-    // SSI2 is SAE J670: pitch nose up; the truck's roll and (ISO 8855) pitch are slope, -slope.
-    can::SlopeSensor2 attitude;
-    attitude.roll_rad = slope[set];
-    attitude.pitch_rad = slope[set];
-    attitude.roll_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
-    attitude.pitch_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
-    if (can::encode_ssi2(attitude, tilt.receiver.source_address, can::kSsi2DefaultPriority, tilt_frame_) !=
-        can::EncodeStatus::kOk) {
-      std::abort();
-    }
     ring_.resize(kRingTicks);
     std::uint8_t counter = 0;
     for (std::size_t k = 0; k < kRingTicks; ++k) {
@@ -66,7 +45,7 @@ class EcuNodeBench {
       for (std::size_t i = 0; i < static_cast<std::size_t>(kJoints); ++i) {
         sample.position_rad_or_m[i] = offset[set][i] + amp[set] * std::sin(freq[set] * t + static_cast<double>(i));
       }
-      if (can::encode_all<Positions>(sample, counter, addressing_, ring_[k]) != can::EncodeStatus::kOk) std::abort();
+      if (can::encode_all<Positions>(sample, counter, rig_.addressing, ring_[k]) != can::EncodeStatus::kOk) std::abort();
       counter = can::next_alive_counter(counter);
     }
   }
@@ -74,23 +53,17 @@ class EcuNodeBench {
   // Tick k (k = 0, 1, ... in order): this period's frames in, one step, frames out.
   void tick(std::uint64_t k) {
     const std::uint64_t now_us = (k + 1) * kPeriodUs;
-    for (const can::Frame& f : ring_[static_cast<std::size_t>(k % kRingTicks)]) node_.receive(f, now_us);
-    if (k % kTiltEveryTicks == 0) node_.receive(tilt_frame_, now_us);
-    node_.step(now_us, 0, tx_);
+    for (const can::Frame& f : ring_[static_cast<std::size_t>(k % kRingTicks)]) rig_.node.receive(f, now_us);
+    if (k % kTiltEveryTicks == 0) rig_.node.receive(rig_.tilt_frame, now_us);
+    rig_.node.step(now_us, 0, rig_.tx);
   }
 
-  const Node& node() const { return node_; }
-  const Node::TxFrames& tx() const { return tx_; }
+  const Node& node() const { return rig_.node; }
+  const Node::TxFrames& tx() const { return rig_.tx; }
 
  private:
-  Model<double, kJoints> model_{};
-  truck::TruckModel<double> truck_{};
-  ecu::ExecutiveConfig<double, kJoints> config_{};
-  can::CanAddressing addressing_{};
-  Node node_{};
-  Node::TxFrames tx_{};
+  EcuNodeRig rig_;
   std::vector<std::array<can::Frame, Positions::kSpec.frames>> ring_;
-  can::Frame tilt_frame_{};
 };
 
 }  // namespace boomrt::bench

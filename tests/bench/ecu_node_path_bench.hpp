@@ -13,12 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "boomrt/ecu/ecu_node.hpp"
-#include "default_machine.hpp"
-#include "boomrt/machine_file/executive_config.hpp"
-#include "boomrt/machine_file/machine_config.hpp"
-#include "boomrt/machine_file/tilt_sensor_config.hpp"
-#include "boomrt/truck/build_truck.hpp"
+#include "ecu_node_rig.hpp"
 
 namespace boomrt::bench {
 
@@ -35,30 +30,16 @@ struct PathTickInput {
 
 class EcuNodePathBench {
  public:
-  static constexpr int kJoints = 5;
-  using Node = ecu::EcuNode<double, kJoints>;
+  static constexpr int kJoints = EcuNodeRig::kJoints;
+  using Node = EcuNodeRig::Node;
   using Set = can::MessageSet<double, kJoints>;
-  static constexpr std::uint64_t kPeriodUs = 1000;
-  static constexpr std::uint64_t kTiltEveryTicks = can::kSsi2Period_us / kPeriodUs;
+  static constexpr std::uint64_t kPeriodUs = EcuNodeRig::kPeriodUs;
+  static constexpr std::uint64_t kTiltEveryTicks = EcuNodeRig::kTiltEveryTicks;
   static constexpr std::size_t kMaxFrames = Set::Positions::kSpec.frames + Set::Efforts::kSpec.frames +
                                             Set::SetPoint::kSpec.frames + 1;
 
   // hold_until_weighed false: RUN tracks at once (the weighing hold is its own path).
-  explicit EcuNodePathBench(bool hold_until_weighed) {
-    config::MachineConfig<kJoints> cfg;
-    load_default_machine(cfg, model_, truck_, "EcuNodePathBench");
-    config_ = config::executive_config_from(cfg, model_, 1e-6 * static_cast<double>(kPeriodUs));
-    config_.payload.hold_until_weighed = hold_until_weighed;
-    const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(cfg.tilt);
-    if (!node_.set_tilt_sensor(tilt)) std::abort();
-    if (node_.configure(model_, truck_, config_, addressing_, 0) != ecu::ExecutiveConfigError::kOk) std::abort();
-    can::SlopeSensor2 attitude;
-    attitude.roll_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
-    attitude.pitch_figure_of_merit = can::FigureOfMerit::kFullyFunctional;
-    if (can::encode_ssi2(attitude, tilt.receiver.source_address, can::kSsi2DefaultPriority, tilt_frame_) !=
-        can::EncodeStatus::kOk) {
-      std::abort();
-    }
+  explicit EcuNodePathBench(bool hold_until_weighed) : rig_("EcuNodePathBench", 0.0, hold_until_weighed) {
     for (int i = 0; i < kJoints; ++i) pose_[static_cast<std::size_t>(i)] = kStartPose[i];
   }
 
@@ -70,15 +51,15 @@ class EcuNodePathBench {
       p.position_rad_or_m = pose_;
       for (double& x : p.position_rad_or_m) x += in.position_jump_rad_or_m;
       std::array<can::Frame, Set::Positions::kSpec.frames> f{};
-      if (can::encode_all<Set::Positions>(p, positions_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      if (can::encode_all<Set::Positions>(p, positions_counter_, rig_.addressing, f) != can::EncodeStatus::kOk) std::abort();
       positions_counter_ = can::next_alive_counter(positions_counter_);
       for (const can::Frame& x : f) frames_[count_++] = x;
     }
     if (in.efforts) {
       can::JointEfforts<double, kJoints> e;
-      for (int i = 0; i < kJoints; ++i) e.effort_Nm_or_N[static_cast<std::size_t>(i)] = node_.output().command.effort[i];
+      for (int i = 0; i < kJoints; ++i) e.effort_Nm_or_N[static_cast<std::size_t>(i)] = rig_.node.output().command.effort[i];
       std::array<can::Frame, Set::Efforts::kSpec.frames> f{};
-      if (can::encode_all<Set::Efforts>(e, efforts_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      if (can::encode_all<Set::Efforts>(e, efforts_counter_, rig_.addressing, f) != can::EncodeStatus::kOk) std::abort();
       efforts_counter_ = can::next_alive_counter(efforts_counter_);
       for (const can::Frame& x : f) frames_[count_++] = x;
     }
@@ -88,37 +69,32 @@ class EcuNodePathBench {
       sp.move_time_s = in.move_time_s;
       sp.sequence = ++sequence_;
       std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
-      if (can::encode_all<Set::SetPoint>(sp, set_point_counter_, addressing_, f) != can::EncodeStatus::kOk) std::abort();
+      if (can::encode_all<Set::SetPoint>(sp, set_point_counter_, rig_.addressing, f) != can::EncodeStatus::kOk) std::abort();
       set_point_counter_ = can::next_alive_counter(set_point_counter_);
       for (const can::Frame& x : f) frames_[count_++] = x;
     }
-    if (in.tilt && k % kTiltEveryTicks == 0) frames_[count_++] = tilt_frame_;
+    if (in.tilt && k % kTiltEveryTicks == 0) frames_[count_++] = rig_.tilt_frame;
   }
 
   // Tick k: the prepared frames in, one step, frames out; then the perfect plant
   // follows the reference.
   void tick(std::uint64_t k) {
     const std::uint64_t now_us = (k + 1) * kPeriodUs;
-    for (std::size_t i = 0; i < count_; ++i) node_.receive(frames_[i], now_us);
-    node_.step(now_us, 0, tx_);
+    for (std::size_t i = 0; i < count_; ++i) rig_.node.receive(frames_[i], now_us);
+    rig_.node.step(now_us, 0, rig_.tx);
   }
   void follow_reference() {
-    if (node_.output().fault.state != control::SystemState::kRun) return;
-    for (int i = 0; i < kJoints; ++i) pose_[static_cast<std::size_t>(i)] = node_.output().reference.q[i];
+    if (rig_.node.output().fault.state != control::SystemState::kRun) return;
+    for (int i = 0; i < kJoints; ++i) pose_[static_cast<std::size_t>(i)] = rig_.node.output().reference.q[i];
   }
 
-  const Node& node() const { return node_; }
-  const Node::TxFrames& tx() const { return tx_; }
+  const Node& node() const { return rig_.node; }
+  const Node::TxFrames& tx() const { return rig_.tx; }
 
   static constexpr double kStartPose[kJoints] = {0.0, 0.26, 0.0, 0.0, 0.0};
 
  private:
-  Model<double, kJoints> model_{};
-  truck::TruckModel<double> truck_{};
-  ecu::ExecutiveConfig<double, kJoints> config_{};
-  can::CanAddressing addressing_{};
-  Node node_{};
-  Node::TxFrames tx_{};
+  EcuNodeRig rig_;
   std::array<can::Frame, kMaxFrames> frames_{};
   std::size_t count_ = 0;
   std::array<double, kJoints> pose_{};
@@ -126,7 +102,6 @@ class EcuNodePathBench {
   std::uint8_t efforts_counter_ = 0;
   std::uint8_t set_point_counter_ = 0;
   std::uint8_t sequence_ = 0;
-  can::Frame tilt_frame_{};
 };
 
 // One path: the schedule, the machine's weighing setting, and the tick that takes the
