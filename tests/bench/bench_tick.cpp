@@ -11,15 +11,14 @@
 #include "boomrt/ecu/executive.hpp"
 #include "ecu_node_bench.hpp"
 #include "ecu_node_paths.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::bench {
 namespace {
 
 void BM_boomrt_tick(benchmark::State& state) {
   const BoomBench& b = boom_bench();
-  config::MachineConfig<5> cfg;
-  config::ConfigError err;
-  config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err);
+  const config::MachineConfig<5> cfg = test::default_machine();
   truck::TruckModel<double> tm;
   truck::TruckField field;
   truck::build_truck(cfg.truck, tm, &field);

@@ -9,6 +9,7 @@
 
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::bench {
 
@@ -27,12 +28,7 @@ struct BoomBench {
 inline const BoomBench& boom_bench() {
   static const BoomBench b = [] {
     BoomBench out;
-    config::MachineConfig<5> cfg;
-    config::ConfigError err;
-    if (!config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err)) {
-      std::fprintf(stderr, "%s\n", err.to_string().c_str());
-      std::abort();
-    }
+    const config::MachineConfig<5> cfg = test::default_machine();
     out.params = cfg.boom;
     build_model(out.params, out.model);
     std::mt19937_64 rng(7);

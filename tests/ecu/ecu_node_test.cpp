@@ -16,6 +16,7 @@
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
 #include "boomrt/truck/build_truck.hpp"
 #include "boom_plant.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 namespace {
@@ -61,10 +62,9 @@ struct RigN {
   std::uint64_t next_tilt_us = now_us;
   std::uint64_t tilt_frames_sent = 0;
 
-  explicit RigN(const char* file = "/config/f450_boom.toml") {
+  explicit RigN(const char* file = "config/f450_boom.toml") {
+    cfg = shipped_machine<N>(file);
     config::ConfigError err;
-    EXPECT_TRUE(config::load_machine<N>(std::string(BOOMRT_SOURCE_DIR) + file, cfg, err))
-        << err.to_string();
     EXPECT_TRUE(config::build_model_from(cfg, boom, err)) << err.to_string();
     // The rig's boom side sends positions only, no JointEfforts: nothing to weigh the
     // payload with (the payload tests close that loop: tests/sim, executive_test).
@@ -417,7 +417,7 @@ TEST(EcuNode, ASetPointInInitIsRefusedAndSaidSoOnTheBus) {
 }
 
 TEST(EcuNode, PaperFourJointBoomSettlesWithItsFileDefaults) {
-  RigN<4> rig("/config/paper_4joint.toml");
+  RigN<4> rig("config/paper_4joint.toml");
   VecN<double, 4> start;
   start << 0.785398, 0.261799, 0, 0;  // the paper's Simulation 2
   rig.plant.q = start;

@@ -11,6 +11,7 @@
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boom_plant.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 namespace {
@@ -30,9 +31,7 @@ struct Rig {
   std::uint64_t now_us = 0;
 
   explicit Rig(ecu::ControllerKind kind = ecu::ControllerKind::kPdGravity, double payload_kg = -1) {
-    config::ConfigError err;
-    EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
-        << err.to_string();
+    cfg = default_machine();
     if (payload_kg >= 0) cfg.boom.payload.mass_kg = payload_kg;
     EXPECT_TRUE(build_model(cfg.boom, boom).ok());
     truck::TruckField f;

@@ -9,6 +9,7 @@
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/dynamics/model_payload.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 namespace {
@@ -16,13 +17,7 @@ namespace {
 constexpr int kN = 5;
 using Vec5 = VecN<double, kN>;
 
-ModelParams<double, kN> machine_params() {
-  config::MachineConfig<kN> cfg;
-  config::ConfigError err;
-  EXPECT_TRUE(config::load_machine<kN>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
-      << err.to_string();
-  return cfg.boom;
-}
+ModelParams<double, kN> machine_params() { return test::default_boom_params(); }
 
 Model<double, kN> built_with(const PayloadParams<double>& pl) {
   ModelParams<double, kN> p = machine_params();

@@ -15,6 +15,7 @@
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/dynamics/payload_regressor.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::test {
 namespace {
@@ -27,13 +28,7 @@ constexpr int kN = 5;
 constexpr double kRate = 100.0;  // updates per second
 
 const ModelParams<double, kN>& machine_params() {
-  static const ModelParams<double, kN> params = [] {
-    config::MachineConfig<kN> cfg;
-    config::ConfigError err;
-    EXPECT_TRUE(config::load_machine<kN>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
-        << err.to_string();
-    return cfg.boom;
-  }();
+  static const ModelParams<double, kN> params = test::default_boom_params();
   return params;
 }
 

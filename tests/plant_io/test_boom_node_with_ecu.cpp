@@ -17,6 +17,7 @@
 #include "boomrt/sim/boom_can_node.hpp"
 #include "boomrt/sim/tilt_faults.hpp"
 #include "boomrt/sim/tilt_sensor_node.hpp"
+#include "shipped_machines.hpp"
 
 namespace {
 
@@ -46,9 +47,7 @@ struct Wire {
   SystemState state = SystemState::kInit;
 
   Wire() {
-    config::ConfigError err;
-    EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err))
-        << err.to_string();
+    cfg = test::default_machine();
     EXPECT_TRUE(build_model(cfg.boom, boom).ok());
     truck::TruckField f;
     EXPECT_EQ(truck::build_truck(cfg.truck, truck, &f), truck::BuildStatus::kOk);

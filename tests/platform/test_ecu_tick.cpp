@@ -21,6 +21,7 @@
 #include "ecu_tick.hpp"
 #include "fake_time_source.hpp"
 #include "synthetic_tick.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::ecu {
 namespace {
@@ -65,10 +66,9 @@ struct Rig {
   double gravity = 0;
 
   bool init(std::string& error) {
-    config::MachineConfig<kJoints> cfg;
+    config::MachineConfig<kJoints> cfg = test::default_machine();
     config::ConfigError err;
-    if (!config::load_machine<kJoints>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err) ||
-        !config::build_model_from(cfg, model, err)) {
+    if (!config::build_model_from(cfg, model, err)) {
       error = err.to_string();
       return false;
     }
@@ -233,10 +233,7 @@ bool same_filters(const hal::CanFilterList& a, const hal::CanFilterList& b) {
 // boomrt-ecu's socket and loopbench's ECU node install the one ECU receive filter
 // (the simulator's ECU and the tests above call the same function).
 TEST(EcuReceiveFilter, BoomrtEcuAndLoopbenchInstallTheSameList) {
-  config::MachineConfig<kJoints> machine;
-  config::ConfigError err;
-  ASSERT_TRUE(config::load_machine<kJoints>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err))
-      << err.to_string();
+  const config::MachineConfig<kJoints> machine = test::default_machine();
   const ecu::TiltSensorSetup tilt = config::tilt_sensor_setup_from(machine.tilt);
   ASSERT_TRUE(tilt.present) << "the shipped machine has a tilt sensor";
   const can::CanAddressing addressing{};

@@ -10,6 +10,7 @@
 #include "boomrt/platform/periodic_loop.hpp"
 #include "fake_time_source.hpp"
 #include "synthetic_tick.hpp"
+#include "shipped_machines.hpp"
 
 namespace boomrt::platform {
 namespace {
@@ -60,12 +61,7 @@ TEST(LoopNoAllocation, HundredThousandTicksWithOverruns) {
 // the heap allocations the loop makes and its degraded ticks.
 std::unique_ptr<loopbench::SyntheticTick> run_synthetic(loopbench::Workload workload, std::size_t& allocations,
                                                         std::uint64_t& degraded_ticks) {
-  config::MachineConfig<5> machine;
-  config::ConfigError err;
-  if (!config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", machine, err)) {
-    ADD_FAILURE() << err.to_string();
-    return nullptr;
-  }
+  const config::MachineConfig<5> machine = test::default_machine();
   auto tick = std::make_unique<loopbench::SyntheticTick>();
   std::string error;
   if (!tick->init(machine, 1e-3, error, workload)) {

@@ -24,6 +24,7 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
 #include "kdl_reference.hpp"
+#include "shipped_machines.hpp"
 #endif
 
 namespace {
@@ -90,9 +91,7 @@ void run_kdl_rnea(long k_calls) {
 // whether the tick's cost depends on its data.
 void run_tick(long k_calls, int set) {
   const BoomBench& b = boom_bench();
-  config::MachineConfig<5> cfg;
-  config::ConfigError err;
-  config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err);
+  const config::MachineConfig<5> cfg = test::default_machine();
   static truck::TruckModel<double> tm;
   truck::TruckField field;
   truck::build_truck(cfg.truck, tm, &field);
