@@ -249,20 +249,11 @@ TEST(QuasiStatic, MatchesFullStiffnessSolveOnFourWheels) {
   using Mat7 = Eigen::Matrix<double, 7, 7>;
   using Vec7 = Eigen::Matrix<double, 7, 1>;
   const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m, L = a + b;
-  const double x[4] = {a, a, -b, -b};
-  const double y[4] = {0.95, -0.95, 0.95, -0.95};
   const double ms = p.sprung_mass_kg;
-  Mat7 K = Mat7::Zero();
+  const Mat7 K = boomrt::test::reference_stiffness(p);
   double mu[4], kt[4], n0[4];
   for (int i = 0; i < 4; ++i) {
     const auto& ax = i < 2 ? p.front : p.rear;
-    Vec7 d = Vec7::Zero();
-    d(0) = -1.0;
-    d(1) = -y[i];
-    d(2) = x[i];
-    d(3 + i) = 1.0;
-    K += ax.spring_rate_Npm * d * d.transpose();
-    K(3 + i, 3 + i) += ax.tire_rate_Npm;
     mu[i] = ax.unsprung_mass_kg;
     kt[i] = ax.tire_rate_Npm;
     n0[i] = ms * kG * (i < 2 ? b : a) / L / 2.0 + mu[i] * kG;

@@ -99,22 +99,7 @@ TEST(TruckDynamics, LinearisedFrequenciesMatchClosedForms) {
       p.rear.unsprung_mass_kg;
   const Mat7 Kimpl = M * Kfd;  // stiffness of the implementation
 
-  // Stiffness assembled from the parameters: spring 1/2 k_s (z_u - J q)^2, tire 1/2 k_t z_u^2.
-  Mat7 K = Mat7::Zero();
-  const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m;
-  const double x[4] = {a, a, -b, -b};
-  const double y[4] = {p.front.track_m / 2, -p.front.track_m / 2, p.rear.track_m / 2,
-                       -p.rear.track_m / 2};
-  for (int i = 0; i < 4; ++i) {
-    const auto& ax = i < 2 ? p.front : p.rear;
-    Vec7 d = Vec7::Zero();  // spring deflection z_u - J q
-    d(0) = -1.0;
-    d(1) = -y[i];
-    d(2) = x[i];
-    d(3 + i) = 1.0;
-    K += ax.spring_rate_Npm * d * d.transpose();
-    K(3 + i, 3 + i) += ax.tire_rate_Npm;
-  }
+  const Mat7 K = boomrt::test::reference_stiffness(p);  // from the parameters
   EXPECT_LE((Kimpl - K).norm() / K.norm(), 1e-7);
 
   const auto w_impl = frequencies(0.5 * (Kimpl + Kimpl.transpose()), M);

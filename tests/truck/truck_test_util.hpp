@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include <Eigen/Core>
+
 #include "boomrt/truck/truck.hpp"
 
 namespace boomrt::test {
@@ -14,6 +16,28 @@ inline truck::TruckModel<double> default_truck_model() {
   truck::TruckField where = truck::TruckField::kNone;
   EXPECT_EQ(truck::build_truck(truck::default_truck<double>(), m, &where), truck::BuildStatus::kOk);
   return m;
+}
+
+// The truck's linear stiffness over (heave, roll, pitch, the four unsprung heights),
+// assembled from the parameters: per corner the spring's 1/2 k_s (z_u - J q)^2 and the
+// tire's 1/2 k_t z_u^2.
+inline Eigen::Matrix<double, 7, 7> reference_stiffness(const truck::TruckParams<double>& p) {
+  using Vec7 = Eigen::Matrix<double, 7, 1>;
+  Eigen::Matrix<double, 7, 7> K = Eigen::Matrix<double, 7, 7>::Zero();
+  const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m;
+  const double x[4] = {a, a, -b, -b};
+  const double y[4] = {p.front.track_m / 2, -p.front.track_m / 2, p.rear.track_m / 2, -p.rear.track_m / 2};
+  for (int i = 0; i < 4; ++i) {
+    const truck::AxleParams<double>& ax = i < 2 ? p.front : p.rear;
+    Vec7 d = Vec7::Zero();  // spring deflection z_u - J q
+    d(0) = -1.0;
+    d(1) = -y[i];
+    d(2) = x[i];
+    d(3 + i) = 1.0;
+    K += ax.spring_rate_Npm * d * d.transpose();
+    K(3 + i, 3 + i) += ax.tire_rate_Npm;
+  }
+  return K;
 }
 
 // What the four ground loads must add up to (sum N, sum y N, sum x N) for the whole
