@@ -142,7 +142,7 @@ TEST_P(BadMachineFile, IsRefusedWithOneLineNamingTheLineAndTheKey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ConfigErrors, BadMachineFile, ::testing::ValuesIn(kBadFiles),
-                         [](const ::testing::TestParamInfo<BadFile>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<BadFile>& row) { return std::string(row.param.name); });
 
 TEST(ConfigErrors, JointCountDifferentFromTheCompiledN) {
   // The library refuses a file whose joint count is not the compiled N...

@@ -14,9 +14,9 @@
 
 namespace {
 using namespace boomrt;
-using boomrt::test::default_params;
+using boomrt::test::default_boom_params;
 using boomrt::test::make;
-using boomrt::test::paper_params;
+using boomrt::test::paper_boom_params;
 
 constexpr int kTargets = 10000;
 
