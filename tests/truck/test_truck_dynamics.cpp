@@ -110,6 +110,7 @@ TEST(TruckDynamics, LinearisedFrequenciesMatchClosedForms) {
                     (p.front.spring_rate_Npm + p.front.tire_rate_Npm);
   const double kr = p.rear.spring_rate_Npm * p.rear.tire_rate_Npm /
                     (p.rear.spring_rate_Npm + p.rear.tire_rate_Npm);
+  const double a = p.cg_to_front_axle_m, b = p.cg_to_rear_axle_m;
   const double A = 2 * (kf + kr) / p.sprung_mass_kg;
   const double C = 2 * (kf * a * a + kr * b * b) / p.pitch_inertia_kgm2;
   const double B = 2 * (kr * b - kf * a);
