@@ -34,7 +34,7 @@ class EcuNodeBench {
   // set 0..2: three input sets (poses, amplitudes, rates and slopes, as the
   // executive's tick_a|b|c). Aborts on a broken machine file (a benchmark set-up).
   explicit EcuNodeBench(int set) : rig_("EcuNodeBench", kSlope[set]) {
-    const double offset[3][kJoints] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, 0.5}, {4.5, 1.2, 1.0, 0.4, 1.0}};
+    const double offset[3][kJoints] = {{0.0, 0.26, 0.0, 0.0, 0.0}, {2.0, 0.8, 0.6, 0.9, -0.5}, {4.5, 1.2, 1.0, 0.4, -1.0}};
     const double amp[3] = {0.01, 0.1, 0.3};
     const double freq[3] = {0.2, 1.0, 2.5};
     ring_.resize(kRingTicks);

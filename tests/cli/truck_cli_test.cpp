@@ -58,7 +58,7 @@ std::vector<std::string> with_payload(std::vector<std::string> args, double kg) 
 }
 
 TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
-  const Loads l = loads({"--q", "0.7,0.5,0.3,0.6,0.2"});
+  const Loads l = loads({"--q", "0.7,0.5,0.3,0.6,-0.2"});
   for (const char* key : {"wheel_loads", "lifted", "cg_wrench", "stability"}) {
     EXPECT_TRUE(l.json.contains(key)) << key;
   }
@@ -72,7 +72,7 @@ TEST(LoadsCli, JsonCarriesEveryKeyAndTheLoadsBalanceTheWeight) {
 }
 
 TEST(LoadsCli, BoomForwardGivesSymmetricLoads) {
-  const Loads l = loads({"--q", "0,0.5,0.3,0.6,0.2"});
+  const Loads l = loads({"--q", "0,0.5,0.3,0.6,-0.2"});
   EXPECT_NEAR(l.fl, l.fr, 1e-9 * l.fl);
   EXPECT_NEAR(l.rl, l.rr, 1e-9 * l.rl);
 }
