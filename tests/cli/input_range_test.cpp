@@ -17,7 +17,7 @@ const std::string kConfig = std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.
 
 // Exit 2, `message` on stderr (one line), nothing on stdout.
 void expect_refused(const std::string& args, const std::string& message) {
-  const CliResult r = run_cli(args);
+  const CliResult r = run_cli_line(args);
   EXPECT_EQ(r.exit_code, 2) << args << "\nstdout: " << r.out;
   EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
   EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
@@ -49,11 +49,11 @@ TEST(InputRange, OverflowingPayloadsAndSlopesAreRefusedNotCalledATipOver) {
 }
 
 TEST(InputRange, TheLargestAcceptedInputsGiveFiniteResults) {
-  const CliResult r = run_cli("loads --config '" + kConfig + "' --q 0,0.3,0,0.6,0 --payload 1e5 --json");
+  const CliResult r = run_cli_line("loads --config '" + kConfig + "' --q 0,0.3,0,0.6,0 --payload 1e5 --json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\"tip_over\":true"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
-  const CliResult d = run_cli("dynamics --config '" + kConfig +
+  const CliResult d = run_cli_line("dynamics --config '" + kConfig +
                               "' --allow-out-of-limits --q 1e4,1e4,1e4,1e4,1e4 --qd 1e3,1e3,1e3,1e3,1e3 "
                               "--qdd 1e5,1e5,1e5,1e5,1e5 --json");
   EXPECT_EQ(d.exit_code, 0) << d.err;
@@ -77,7 +77,7 @@ TEST(InputRange, NumbersAreDecimalOnly) {
 
 TEST(InputRange, BothSpellingsOfNegativeValuesWork) {
   for (const char* q : {"--q -0.2,0.2,0,0,0", "--q=-0.2,0.2,0,0,0"}) {
-    const CliResult r = run_cli("loads --config '" + kConfig + "' " + q + " --slope-roll -0.05 --slope-pitch=-0.02 --json");
+    const CliResult r = run_cli_line("loads --config '" + kConfig + "' " + q + " --slope-roll -0.05 --slope-pitch=-0.02 --json");
     EXPECT_EQ(r.exit_code, 0) << q << ": " << r.err;
     EXPECT_NE(r.out.find("\"slope_roll_rad\":-0.05"), std::string::npos) << r.out;
   }

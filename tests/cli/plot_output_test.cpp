@@ -28,7 +28,7 @@ std::string awkward_folder() {
   return dir;
 }
 
-// `s` single-quoted for the shell run_cli passes the arguments to.
+// `s` single-quoted for sh.
 std::string shell_quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -36,10 +36,9 @@ std::string shell_quoted(const std::string& s) {
 }
 
 TEST(PlotOutput, EnvelopePlotIntoAQuotedPathKeepsStdoutOneJsonDocument) {
-  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  if (!have_gnuplot()) FAIL() << "gnuplot (Debian gnuplot-nox, scripts/deps/host.txt) is required";
   const std::string png = awkward_folder() + "/envelope plot.png";
-  const CliResult r = run_cli("envelope --config " + shell_quoted(kConfig) + " --step-deg 30 --json --plot " +
-                              shell_quoted(png));
+  const CliResult r = run_cli({"envelope", "--config", kConfig, "--step-deg", "30", "--json", "--plot", png});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
   EXPECT_EQ(r.out.find('\n'), r.out.size() - 1) << "one line: " << r.out;
@@ -48,9 +47,9 @@ TEST(PlotOutput, EnvelopePlotIntoAQuotedPathKeepsStdoutOneJsonDocument) {
 }
 
 TEST(PlotOutput, SimPlotsIntoAQuotedFolderAndJsonStaysClean) {
-  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  if (!have_gnuplot()) FAIL() << "gnuplot (Debian gnuplot-nox, scripts/deps/host.txt) is required";
   const std::string out = awkward_folder();
-  const CliResult r = run_cli("sim --scenario paper-sim2 --duration 0.2 --json --out " + shell_quoted(out));
+  const CliResult r = run_cli({"sim", "--scenario", "paper-sim2", "--duration", "0.2", "--json", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
   EXPECT_EQ(read_file(out + "/joint_angles.png").substr(1, 3), "PNG");
@@ -89,7 +88,7 @@ TEST(PlotOutput, ARunRemovesTheStaleFilesOfAnEarlierRunInItsFolder) {
     std::ofstream(out + "/" + name) << "left by an interrupted run";
   }
   std::ofstream(out + "/notes.txt") << "the user's";
-  const CliResult r = run_cli("sim --scenario paper-sim2 --duration 0.2 --no-plots --out " + shell_quoted(out));
+  const CliResult r = run_cli({"sim", "--scenario", "paper-sim2", "--duration", "0.2", "--no-plots", "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* name : {"run.csv.tmp", "plots.gp.tmp", "joint_angles.png", "stability.png"}) {
     EXPECT_FALSE(std::filesystem::exists(out + "/" + name)) << name;
