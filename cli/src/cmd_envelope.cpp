@@ -10,8 +10,10 @@
 
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/sim/gnuplot.hpp"
+#include "gnuplot_figure.hpp"
 #include "boomrt/sim/json_writer.hpp"
 #include "boomrt/sim/truck_eval.hpp"
+#include "boomrt/truck/stable_tip_shape.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "finite_result.hpp"
@@ -25,13 +27,15 @@ namespace {
 
 const std::vector<OptionSpec> kOptions = {
     kConfigOption,
-    {"q", true, "boom pose v1,...,vN, |q| <= 1e4; the turntable entry is swept (default: every joint at its\n"
-                "                             lower limit except the prismatic ones at their upper limit: full reach)"},
+    {"q", true, "boom pose v1,...,vN, |q| <= 1e4; the turntable entry is swept (default: full reach, every\n"
+                "                             revolute at the end of its range nearest zero, prismatic joints out)"},
     kPayloadOption,
     kSlopeRollOption,
     kSlopePitchOption,
     {"step-deg", true, "turntable step [deg] (default 5; 0.1 to 90)"},
     {"plot", true, "also draw the envelope as a polar plot into this PNG file (needs gnuplot)"},
+    {"morph", false, "also the envelope with morphing: at each angle, the stability-optimal shape for the\n"
+                     "                             same bucket tip and platform pitch (boomrt tip), 0.3 m clear of the ground"},
     kJsonOption,
     kAllowOutOfLimitsOption,
     kHelpOption,
@@ -40,7 +44,7 @@ const std::vector<OptionSpec> kOptions = {
 void print_help() {
   std::printf(
       "usage: boomrt envelope [--config FILE] [--q POSE] [--payload KG] [--step-deg D]\n"
-      "                       [--slope-roll RAD] [--slope-pitch RAD] [--plot FILE.png] [--json]\n\n"
+      "                       [--slope-roll RAD] [--slope-pitch RAD] [--plot FILE.png] [--morph] [--json]\n\n"
       "Sweeps the turntable from 0 to 360 degrees with the rest of the boom held at POSE and\n"
       "prints, per angle, the quasi-static stability measures of the truck: minimum wheel-load\n"
       "ratio, centre-of-pressure margin [m], force-angle measure [N rad], and whether the truck\n"
@@ -52,28 +56,21 @@ void print_help() {
 struct Row {
   double angle_deg;
   truck::TruckAssessment<double> a;
+  // --morph: the stability-optimal shape for the same tip and platform pitch.
+  bool morphed = false;
+  double morph_min_load_ratio = 0, morph_cop_margin_m = 0;
 };
 
-// Draws the polar plot through the tools' gnuplot driver: the data and the script
-// go to a temporary folder, the PNG to FILE.tmp, renamed into place on success.
+// The polar plot: CoP margin and minimum wheel-load ratio against the turntable angle.
 PlotOutcome plot_envelope(const std::string& png, const std::vector<Row>& rows, double payload_kg) {
-  char dir_template[] = "/tmp/boomrt-envelope-XXXXXX";
-  const char* dir = mkdtemp(dir_template);
-  if (dir == nullptr) {
-    std::fprintf(stderr, "boomrt envelope: cannot create a temporary folder for the plot\n");
-    return PlotOutcome::kFailed;
-  }
-  const std::string data = std::string(dir) + "/envelope.dat";
-  const std::string script = std::string(dir) + "/envelope.gp";
-  {
-    std::ofstream d(data);
-    d.precision(17);
+  const bool morph = !rows.empty() && rows.front().morphed;
+  const auto data = [&](std::ostream& d) {
     for (const Row& r : rows) {
-      d << r.angle_deg << " " << r.a.stability.cop_margin_m << " " << r.a.stability.min_load_ratio << "\n";
+      d << r.angle_deg << " " << r.a.stability.cop_margin_m << " " << r.a.stability.min_load_ratio << " "
+        << r.morph_cop_margin_m << " " << r.morph_min_load_ratio << "\n";
     }
-  }
-  {
-    std::ofstream g(script);
+  };
+  const auto script = [&](std::ostream& g, const std::string& data_path) {
     g << "set terminal pngcairo size 900,900 font 'sans,11'\n"
       << "set output " << gnuplot_quoted(png + ".tmp") << "\n"
       << "set title \"boomrt envelope, payload " << payload_kg
@@ -82,16 +79,42 @@ PlotOutcome plot_envelope(const std::string& png, const std::vector<Row>& rows, 
       << "set polar\nset angles degrees\nset size square\nset grid polar 30\n"
       << "set theta counterclockwise top\nset rtics\nunset border\nunset xtics\nunset ytics\n"
       << "set key bottom right\n"
-      << "plot " << gnuplot_quoted(data) << " using 1:($2 > 0 ? $2 : 0) with lines lw 2 title 'CoP margin [m]', "
-      << "'' using 1:($3 > 0 ? $3 : 0) with lines lw 2 dt 2 title 'min wheel-load ratio'\n";
+      << "plot " << gnuplot_quoted(data_path) << " using 1:($2 > 0 ? $2 : 0) with lines lw 2 title 'CoP margin [m]', "
+      << "'' using 1:($3 > 0 ? $3 : 0) with lines lw 2 dt 2 title 'min wheel-load ratio'";
+    if (morph) {
+      g << ", '' using 1:($4 > 0 ? $4 : 0) with lines lw 2 title 'CoP margin, morphed [m]', "
+        << "'' using 1:($5 > 0 ? $5 : 0) with lines lw 2 dt 2 title 'min wheel-load ratio, morphed'";
+    }
+    g << "\n";
+  };
+  return draw_gnuplot_figure("envelope", png, data, script);
+}
+
+// --morph: each row's tip (the pose at its turntable angle) and platform pitch, the
+// stability-optimal shape for them from the pose. A tip no shape reaches within the
+// limits and clear of the ground keeps the pose's own numbers (morphed false).
+template <int N>
+bool morph_rows(const LoadedMachine<N>& m, const truck::TruckModel<double>& tm, double roll, double pitch,
+                VecN<double, N> q, std::vector<Row>& rows) {
+  truck::TipShapeConfig<double> sc;
+  sc.warning_margin_m = m.config.control.executive.envelope.warning_margin;
+  Data<double, N> data;
+  sc.platform_rad = tip_pose(m.model, data, q).platform_rad;
+  truck::StableTipShape<double, N> search;
+  const TipChainError e = search.configure(m.model, tm, m.config.stability, sc);
+  if (e != TipChainError::kOk) {
+    std::fprintf(stderr, "boomrt envelope: --morph: the boom has no tip-space inverse (%s)\n", to_string(e));
+    return false;
   }
-  std::string error;
-  const PlotOutcome outcome = run_gnuplot(script, {png}, &platform::shutdown_flag(), error);
-  std::remove(data.c_str());
-  std::remove(script.c_str());
-  rmdir(dir);
-  if (outcome == PlotOutcome::kFailed) std::fprintf(stderr, "boomrt envelope: %s; no plot written\n", error.c_str());
-  return outcome;
+  const Vec3<double> gravity = truck::gravity_in_truck(tm.gravity_mps2, roll, pitch);
+  for (Row& r : rows) {
+    q[0] = r.angle_deg * M_PI / 180.0;
+    const Vec3<double> tip = m.model.mount_position_m + m.model.R_mount * tip_pose(m.model, data, q).p0_m;
+    r.morphed = search.solve(tip, gravity, q).verdict == truck::TipShapeVerdict::kOk;
+    r.morph_min_load_ratio = r.morphed ? search.chosen().min_load_ratio : r.a.stability.min_load_ratio;
+    r.morph_cop_margin_m = r.morphed ? search.chosen().cop_margin_m : r.a.stability.cop_margin_m;
+  }
+  return true;
 }
 
 struct RunEnvelope {
@@ -106,9 +129,12 @@ struct RunEnvelope {
     if (args.has("q")) {
       if (!read_joint_vector("envelope", args, "q", m, true, q)) return kUsageExitCode;
     } else {
+      // Full reach: the prismatic joints out, every revolute at the end of its range
+      // nearest zero (the booms as low as they go, the bucket in line with them).
       for (int i = 0; i < N; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        q[i] = m.model.type[k] == JointType::kPrismatic ? m.model.q_max[k] : m.model.q_min[k];
+        const double lo = m.model.q_min[k], hi = m.model.q_max[k];
+        q[i] = m.model.type[k] == JointType::kPrismatic ? hi : (std::fabs(lo) <= std::fabs(hi) ? lo : hi);
       }
     }
     double roll = 0, pitch = 0, step = 5;
@@ -132,6 +158,7 @@ struct RunEnvelope {
         return kUsageExitCode;
       }
     }
+    if (args.has("morph") && !morph_rows(m, tm, roll, pitch, q, rows)) return kUsageExitCode;
     std::size_t worst = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (rows[i].a.stability.force_angle_Nrad < rows[worst].a.stability.force_angle_Nrad) worst = i;
@@ -161,6 +188,11 @@ struct RunEnvelope {
       column("cop_margin_m", [](const Row& r) { return r.a.stability.cop_margin_m; });
       column("force_angle", [](const Row& r) { return r.a.stability.force_angle_Nrad; });
       column("tip_over", [](const Row& r) { return r.a.stability.tip_over; });
+      if (args.has("morph")) {
+        column("morph_min_load_ratio", [](const Row& r) { return r.morph_min_load_ratio; });
+        column("morph_cop_margin_m", [](const Row& r) { return r.morph_cop_margin_m; });
+        column("morphed", [](const Row& r) { return r.morphed; });
+      }
       j.key("worst_angle_deg").value(rows[worst].angle_deg);
       j.key("worst_force_angle").value(rows[worst].a.stability.force_angle_Nrad);
       j.key("worst_critical_edge").value(truck::edge_name(rows[worst].a.stability.critical_edge));

@@ -13,7 +13,9 @@
 #include "joint_args.hpp"
 #include "json_output.hpp"
 #include "subcommand.hpp"
+#include "interrupted.hpp"
 #include "tip_grid.hpp"
+#include "tip_grid_plot.hpp"
 
 namespace boomrt::cli {
 namespace {
@@ -31,6 +33,8 @@ const std::vector<OptionSpec> kOptions = {
     {"grid", false, "instead of one target: a polar grid of targets over the work envelope (12 headings,\n"
                     "                             reaches 2..10 m from the turntable axis and heights 2.5..10 m above the\n"
                     "                             ground every 0.5 m), each from the stowed boom; prints what morphing gains"},
+    {"plot", true, "with --grid: also draw the minimum wheel-load ratio gained over the envelope as a polar\n"
+                   "                             plot into this PNG file (needs gnuplot)"},
     kJsonOption,
     kHelpOption,
 };
@@ -39,7 +43,8 @@ void print_help() {
   std::printf(
       "usage: boomrt tip [--config FILE] --tip x,y,z [--payload KG] [--slope-roll RAD]\n"
       "                  [--slope-pitch RAD] [--from q1,...,qN] [--platform RAD] [--clearance M] [--json]\n"
-      "       boomrt tip [--config FILE] --grid [--payload KG] [--slope-roll RAD] [--slope-pitch RAD] [--json]\n\n"
+      "       boomrt tip [--config FILE] --grid [--payload KG] [--slope-roll RAD] [--slope-pitch RAD]\n"
+      "                  [--plot FILE.png] [--json]\n\n"
       "With the platform held level the boom is redundant for its tip: the telescope's extension\n"
       "and the turntable and elbow branches are free. This searches a fixed set of shapes that\n"
       "put the tip on the target within the joint limits and clear of the ground, and picks the\n"
@@ -84,10 +89,24 @@ struct RunTip {
 
   template <int N>
   int report_grid(const LoadedMachine<N>& m, truck::StableTipShape<double, N>& search, const Vec3<double>& gravity,
-                  const VecN<double, N>& stowed, double warning_m) const {
+                  const VecN<double, N>& stowed, double warning_m, double roll, double pitch) const {
     const std::vector<TipGridPoint> points = run_tip_grid(search, m.model, gravity, stowed, TipGridSpec{});
     const double limit_m = m.config.control.executive.envelope.limit_margin;
     const TipGridSummary s = summarise_tip_grid(points, warning_m, limit_m);
+    if (const auto png = args.value("plot")) {
+      if (!platform::install_shutdown_handlers()) {
+        std::fprintf(stderr, "boomrt tip: cannot install the SIGINT/SIGTERM handlers\n");
+        return 1;
+      }
+      char title[160];
+      std::snprintf(title, sizeof title,
+                    "boomrt tip --grid, payload %.1f kg, slope roll %.3f / pitch %.3f rad: min wheel-load ratio gained",
+                    m.config.boom.payload.mass_kg, roll, pitch);
+      const PlotOutcome plotted = plot_tip_grid(
+          *png, points, title, "seen from above: 0 deg = forward over the cab, 90 deg = left side; radius = reach [m]");
+      if (plotted == PlotOutcome::kInterrupted) return interrupted_exit("tip", " while plotting; no plot written");
+      if (plotted == PlotOutcome::kFailed) return 1;
+    }
     if (args.has("json")) {
       JsonWriter j;
       j.begin_object();
@@ -134,6 +153,10 @@ struct RunTip {
                    grid ? "--grid and --tip exclude each other" : "--tip is required");
       return kUsageExitCode;
     }
+    if (!grid && args.has("plot")) {
+      std::fprintf(stderr, "boomrt tip: --plot draws the --grid results (see --help)\n");
+      return kUsageExitCode;
+    }
     if (!grid && !parse_number_list("tip", *tip_text, 3, tip, error)) {
       std::fprintf(stderr, "boomrt tip: %s\n", error.c_str());
       return kUsageExitCode;
@@ -170,7 +193,7 @@ struct RunTip {
       return kUsageExitCode;
     }
     const Vec3<double> gravity = truck::gravity_in_truck(tm.gravity_mps2, roll, pitch);
-    if (grid) return report_grid(m, search, gravity, from, sc.warning_margin_m);
+    if (grid) return report_grid(m, search, gravity, from, sc.warning_margin_m, roll, pitch);
     const Vec3<double> target(tip[0], tip[1], tip[2]);
     const auto& r = search.solve(target, gravity, from);
     if (r.verdict != truck::TipShapeVerdict::kOk) {

@@ -1,7 +1,7 @@
 # The boomrt tool run as a user runs it: argument handling, JSON output, config errors,
 # the default machine file beside the executable, --version, input ranges, plots.
 if(TARGET boomrt)
-  foreach(t cli config_errors truck_cli default_machine_file input_range plot_output)
+  foreach(t cli config_errors truck_cli default_machine_file input_range plot_output tip_cli)
     boomrt_add_cli_test(boomrt_${t}_test SOURCES ${t}_test.cpp LIBS boomrt::machine_file boomrt::version LABELS unit cli)
   endforeach()
   target_link_libraries(boomrt_plot_output_test PRIVATE nlohmann_json::nlohmann_json)
