@@ -12,6 +12,7 @@
 #include <new>
 
 #include "boomrt/dynamics/boom.hpp"
+#include "boomrt/dynamics/tip_kinematics.hpp"
 #include "semihosting.hpp"
 
 namespace {
@@ -75,6 +76,8 @@ struct Results {
   double rest_moment_error_Nm;  // |M_mount - sum c_i x m_i g|
   double weight_N;
   double roundtrip_error;       // max |qdd - forward_dynamics(rnea(qdd))|
+  double tip_error_m;           // max over the branches: |tip(inverse(tip(q))) - tip(q)|
+  double tip_joint_error;       // min over the branches: max |inverse(tip(q)) - q|
   bool ok;
 };
 
@@ -121,7 +124,26 @@ Results<S> run(unsigned char* storage) {
     return r;
   }
   r.roundtrip_error = static_cast<double>((data.qdd - qdd).cwiseAbs().maxCoeff());
-  r.ok = true;
+
+  // 3. Tip space: the closed-form inverse of q's tip and platform pitch, with the
+  //    telescope at q's extension, on every branch, back through forward kinematics.
+  boomrt::TipChain<S, kJoints> chain;
+  if (chain.configure(model) != boomrt::TipChainError::kOk) return r;
+  const boomrt::TipPose<S> target = boomrt::tip_pose(model, data, q);
+  r.tip_joint_error = 1e300;
+  int solved = 0;
+  for (int b = 0; b < 4; ++b) {
+    VecN<S, kJoints> qs;
+    const auto st = chain.solve(target.p0_m, target.platform_rad, q[chain.free_joint()],
+                                (b & 1) != 0 ? boomrt::TurntableBranch::kBack : boomrt::TurntableBranch::kFront,
+                                (b & 2) != 0 ? boomrt::ElbowBranch::kDown : boomrt::ElbowBranch::kUp, qs);
+    if (st != boomrt::TipSolveStatus::kOk && st != boomrt::TipSolveStatus::kOutsideLimits) continue;
+    ++solved;
+    const boomrt::TipPose<S> back = boomrt::tip_pose(model, data, qs);
+    r.tip_error_m = std::fmax(r.tip_error_m, static_cast<double>((back.p0_m - target.p0_m).norm()));
+    r.tip_joint_error = std::fmin(r.tip_joint_error, static_cast<double>((qs - q).cwiseAbs().maxCoeff()));
+  }
+  r.ok = solved > 0;
   return r;
 }
 
@@ -174,6 +196,9 @@ extern "C" int image_main() {
   pass &= check("float: rest moment error / (weight m)", rf.rest_moment_error_Nm / rf.weight_N, 1e-5);
   pass &= check("float: |fd(rnea(qdd)) - qdd| [1/s^2]", rf.roundtrip_error, 1e-4);
   pass &= check("float vs double: max |tau_f - tau_d| / max |tau_d|", float_error / tau_norm, 1e-5);
+  pass &= check("double: tip-space inverse, |tip error| [m]", rd.tip_error_m, 1e-9);
+  pass &= check("double: tip-space inverse, joints recovered [rad, m]", rd.tip_joint_error, 1e-9);
+  pass &= check("float: tip-space inverse, |tip error| [m]", rf.tip_error_m, 1e-4);
   report("  stack used [bytes]: ", boomrt::m7::stack_used_bytes(), 0);
   boomrt::m7::write(pass ? "boomrt cortex-m7: all checks passed\n" : "boomrt cortex-m7: CHECKS FAILED\n");
   return pass ? 0 : 1;

@@ -3,6 +3,11 @@
 
 namespace boomrt {
 
+namespace detail {
+// pi as a constant of the core: M_PI is POSIX, not C++, and absent on bare-metal newlib.
+inline constexpr double kTipPi = 3.14159265358979323846;
+}  // namespace detail
+
 inline const char* to_string(TipChainError e) {
   switch (e) {
     case TipChainError::kOk: return "ok";
@@ -99,7 +104,7 @@ bool TipChain<S, N>::within_limits_by_turns(int i, S& qi) const {
   const auto k = static_cast<std::size_t>(i);
   const S lo = model_->q_min[k];
   const S hi = model_->q_max[k];
-  const S two_pi = S(2) * S(M_PI);
+  const S two_pi = S(2) * S(detail::kTipPi);
   const S base = std::remainder(qi, two_pi);  // in [-pi, pi]
   for (const int turns : {0, 1, -1, 2, -2}) {
     const S c = base + S(turns) * two_pi;
@@ -121,7 +126,7 @@ TipSolveStatus TipChain<S, N>::solve(const Vec3<S>& t, S platform_rad, S free, T
   // The turntable's heading, and the target in the boom's plane (r along the heading, h up).
   const S rho = std::hypot(t.x(), t.y());
   const bool back = turntable == TurntableBranch::kBack;
-  const S heading = std::atan2(t.y(), t.x()) + (back ? S(M_PI) : S(0));
+  const S heading = std::atan2(t.y(), t.x()) + (back ? S(detail::kTipPi) : S(0));
   q[0] = heading - m.theta_rad[0];
   const S px = (back ? -rho : rho) - m.p_fixed[1].x();
   const S py = t.z() - pedestal_height_m_;
