@@ -1,5 +1,7 @@
 #include "boomrt/machine_file/default_machine_file.hpp"
 
+#include "boomrt/machine_file/machine_config.hpp"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -45,6 +47,11 @@ bool find_default_machine_file(std::string& path, ConfigError& err) {
                              : "no default machine file here (looked beside the executable, where an "
                                "install or build tree keeps share/boomrt/config); give one with --config FILE";
   return false;
+}
+
+bool machine_file_and_joint_count(std::string& path, int& joints, ConfigError& err) {
+  if (path.empty() && !find_default_machine_file(path, err)) return false;
+  return read_joint_count(path, joints, err);
 }
 
 }  // namespace boomrt::config

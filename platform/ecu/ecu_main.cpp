@@ -127,11 +127,7 @@ int main(int argc, char** argv) {
   // Configuration: a 5-joint boom (the compiled joint count).
   int joints = 0;
   config::ConfigError err;
-  if (opt.config_path.empty() && !config::find_default_machine_file(opt.config_path, err)) {
-    std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
-    return config::kConfigExitCode;
-  }
-  if (!config::read_joint_count(opt.config_path, joints, err)) {
+  if (!config::machine_file_and_joint_count(opt.config_path, joints, err)) {
     std::fprintf(stderr, "boomrt-ecu: %s\n", err.to_string().c_str());
     return config::kConfigExitCode;
   }

@@ -200,11 +200,7 @@ int main(int argc, char** argv) {
 
   int joints = 0;
   config::ConfigError cerr;
-  if (opt.config_path.empty() && !config::find_default_machine_file(opt.config_path, cerr)) {
-    std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
-    return config::kConfigExitCode;
-  }
-  if (!config::read_joint_count(opt.config_path, joints, cerr)) {
+  if (!config::machine_file_and_joint_count(opt.config_path, joints, cerr)) {
     std::fprintf(stderr, "boomrt-loopbench: %s\n", cerr.to_string().c_str());
     return config::kConfigExitCode;
   }

@@ -18,4 +18,8 @@ std::string default_machine_file_path();
 // tried and what to do instead.
 bool find_default_machine_file(std::string& path, ConfigError& err);
 
+// The machine file a tool runs on: `path` as given, or the default one when it is
+// empty (path is set to it), and its joint count; false with the error otherwise.
+bool machine_file_and_joint_count(std::string& path, int& joints, ConfigError& err);
+
 }  // namespace boomrt::config
