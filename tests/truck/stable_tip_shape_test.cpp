@@ -14,6 +14,7 @@
 #include "boomrt/machine_file/machine_config.hpp"
 #include "boomrt/truck/stable_tip_shape.hpp"
 #include "boomrt/truck/truck.hpp"
+#include "shipped_machines.hpp"
 
 namespace {
 using namespace boomrt;
@@ -29,9 +30,7 @@ struct Machine {
 
 Machine load(double payload_kg) {
   Machine m;
-  config::ConfigError err;
-  EXPECT_TRUE(config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", m.cfg, err))
-      << err.to_string();
+  m.cfg = boomrt::test::default_machine();
   m.cfg.boom.payload.mass_kg = payload_kg;
   EXPECT_TRUE(build_model(m.cfg.boom, m.boom).ok());
   EXPECT_EQ(bt::build_truck(m.cfg.truck, m.truck, nullptr), bt::BuildStatus::kOk);
