@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "boomrt/control/replan_search.hpp"
+#include "boomrt/truck/stable_tip_shape.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "ecu_node_bench.hpp"
 #include "ecu_node_paths.hpp"
@@ -158,6 +159,84 @@ void run_replan_search_at_once(long k_calls) {
   }
 }
 
+// The stability-optimal tip shape (truck/stable_tip_shape.hpp) on the default machine
+// at rated load, level ground, for tips the boom reaches with a level platform:
+// 8 targets around the truck, 5.5 m from the turntable's axis at 6.5 m height.
+struct TipShapeBench {
+  config::MachineConfig<5> cfg;
+  Model<double, 5> model;
+  truck::TruckModel<double> truck;
+  truck::StableTipShape<double, 5> search;
+  Vec3<double> gravity = Vec3<double>::Zero();
+  std::array<Vec3<double>, 8> targets{};
+  TipShapeBench() {
+    config::ConfigError err;
+    if (!config::load_machine<5>(std::string(BOOMRT_SOURCE_DIR) + "/config/f450_boom.toml", cfg, err) ||
+        !build_model(cfg.boom, model).ok() || truck::build_truck(cfg.truck, truck, nullptr) != truck::BuildStatus::kOk) {
+      std::abort();
+    }
+    truck::TipShapeConfig<double> sc;
+    sc.warning_margin_m = cfg.control.executive.envelope.warning_margin;
+    if (search.configure(model, truck, cfg.stability, sc) != TipChainError::kOk) std::abort();
+    gravity = truck::gravity_in_truck(truck.gravity_mps2, 0.0, 0.0);
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      const double a = 2.0 * 3.14159265358979323846 * static_cast<double>(i) / 8.0 + 0.3;
+      targets[i] = model.mount_position_m + Vec3<double>(5.5 * std::cos(a), 5.5 * std::sin(a), 0.0);
+      targets[i].z() = -truck.cg_height_m + 6.5;
+    }
+  }
+};
+
+TipShapeBench& tip_shape_bench() {
+  static TipShapeBench b;
+  return b;
+}
+
+// One whole search (204 candidates) per call.
+void run_tip_shape_search(long k_calls) {
+  TipShapeBench& b = tip_shape_bench();
+  for (long k = 0; k < k_calls; ++k) {
+    const auto& r = b.search.solve(b.targets[static_cast<std::size_t>(k) % 8], b.gravity, VecN<double, 5>::Zero());
+    if (r.verdict != truck::TipShapeVerdict::kOk) std::abort();
+    g_sink = g_sink + b.search.chosen().min_load_ratio;
+  }
+}
+
+// What one feasible candidate costs: the closed-form inverse, forward kinematics for
+// the clearance, the static RNEA and the truck's quasi-static solve.
+void run_tip_shape_scored_candidate(long k_calls) {
+  TipShapeBench& b = tip_shape_bench();
+  const auto& r = b.search.solve(b.targets[0], b.gravity, VecN<double, 5>::Zero());
+  if (r.verdict != truck::TipShapeVerdict::kOk) std::abort();
+  const truck::TipShape<double, 5> best = b.search.chosen();
+  const Vec3<double> t0 = b.model.R_mount.transpose() * (b.targets[0] - b.model.mount_position_m);
+  Data<double, 5> data;
+  for (long k = 0; k < k_calls; ++k) {
+    VecN<double, 5> q;
+    const double s = best.extension_m * (1.0 - 1e-9 * static_cast<double>(k % 3));
+    if (b.search.chain().solve(t0, 0.0, s, best.turntable, best.elbow, q) != TipSolveStatus::kOk) std::abort();
+    g_sink = g_sink + tip_pose(b.model, data, q).p0_m.z();
+    truck::TruckInputs<double> in;
+    in.cg_wrench = truck::held_boom_cg_wrench(b.model, data, q, b.gravity);
+    in.gravity_mps2 = b.gravity;
+    g_sink = g_sink + truck::assess_truck(b.truck, in, b.cfg.stability).stability.min_load_ratio;
+  }
+}
+
+// What a candidate that is not scored costs (and each bisection step of a boundary
+// slot): the closed-form inverse and forward kinematics.
+void run_tip_shape_inverse(long k_calls) {
+  TipShapeBench& b = tip_shape_bench();
+  const Vec3<double> t0 = b.model.R_mount.transpose() * (b.targets[0] - b.model.mount_position_m);
+  Data<double, 5> data;
+  for (long k = 0; k < k_calls; ++k) {
+    VecN<double, 5> q;
+    (void)b.search.chain().solve(t0, 0.0, 0.05 * static_cast<double>(k % 24), TurntableBranch::kFront,
+                                 ElbowBranch::kDown, q);
+    g_sink = g_sink + tip_pose(b.model, data, q).p0_m.z();
+  }
+}
+
 struct Entry {
   const char* name;
   void (*run)(long);
@@ -174,6 +253,9 @@ const Entry kEntries[] = {
     {"ecu_node_b", run_ecu_node_b},
     {"ecu_node_c", run_ecu_node_c},
     {"replan_search_at_once", run_replan_search_at_once},
+    {"tip_shape_search", run_tip_shape_search},
+    {"tip_shape_scored_candidate", run_tip_shape_scored_candidate},
+    {"tip_shape_inverse", run_tip_shape_inverse},
 #if BOOMRT_HAVE_KDL
     {"kdl_rnea", run_kdl_rnea},
 #endif
@@ -224,6 +306,7 @@ int main(int argc, char** argv) {
   }
   if (std::strncmp(argv[1], "path:", 5) == 0) return run_path_entry(argv[1] + 5, k);
   boom_bench();  // set-up outside the counted difference
+  tip_shape_bench();
   for (const Entry& e : kEntries) {
     if (std::strcmp(e.name, argv[1]) == 0) {
       e.run(k);
