@@ -48,28 +48,19 @@ if [ "$wrong" -ne 0 ] || [ "$checked" -eq 0 ]; then
   exit 1
 fi
 
-# The CLI tests start the boomrt binary as a child process. qemu-user cannot exec a
-# foreign binary by itself (no binfmt_misc here), so they work only once the test
-# starts the child through CMAKE_CROSSCOMPILING_EMULATOR (BOOMRT_CLI_LAUNCHER in
-# tests/cli). Until then they are skipped here, and the stage line says so.
-skip_args=()
-skip_note=""
-if [ -f tests/cli/run_cli.hpp ] && ! grep -q BOOMRT_CLI_LAUNCHER tests/cli/run_cli.hpp; then
-  skip_args=(-E '^(Cli|ConfigErrors)[.]')
-  skipped=$(ctest --test-dir "$bin" -N -R '^(Cli|ConfigErrors)[.]' | sed -n 's/^Total Tests: //p')
-  skip_note="; ${skipped:-0} CLI tests skipped (tests/cli has no emulator launcher)"
-fi
-
+# The tests that start a tool (tests/cli, tests/sim, tests/platform) run it through
+# CMAKE_CROSSCOMPILING_EMULATOR (tests/support/run_process): qemu-user cannot exec a
+# foreign binary by itself (no binfmt_misc here).
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
 set +e
-ctest --preset "$preset" -j "$BOOMRT_JOBS" "${skip_args[@]}" "$@" 2>&1 | tee "$log"
+ctest --preset "$preset" -j "$BOOMRT_JOBS" "$@" 2>&1 | tee "$log"
 rc=${PIPESTATUS[0]}
 set -e
 result="$(grep -E '^[0-9]+% tests passed' "$log" | tail -n 1)"
 secs=$(( $(date +%s) - start ))
 if [ "$rc" -ne 0 ]; then
-  echo "stage: cross-$preset FAILED: ${result:-ctest exit $rc} (under $qemu, build ${built}s, total ${secs}s)$skip_note"
+  echo "stage: cross-$preset FAILED: ${result:-ctest exit $rc} (under $qemu, build ${built}s, total ${secs}s)"
   exit 1
 fi
-echo "stage: cross-$preset ${result} under $qemu ($checked $machine executables, build ${built}s, total ${secs}s)$skip_note"
+echo "stage: cross-$preset ${result} under $qemu ($checked $machine executables, build ${built}s, total ${secs}s)"

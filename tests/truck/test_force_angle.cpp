@@ -283,11 +283,14 @@ TEST(ForceAngle, SignAgreesWithCopMarginAndLiftOffQuasiStatic) {
     ++crossings;
     EXPECT_GT(inside.stability.force_angle_Nrad, 0.0);
     EXPECT_LT(outside.stability.force_angle_Nrad, 0.0);
-    EXPECT_EQ(inside.stability.critical_edge, inside.stability.cop_edge);
+    // The edge the CoP leaves by is a critical one: its force angle is the minimum. (Near
+    // a corner of the wheel polygon two edges tie at zero, and rounding, e.g. aarch64's
+    // fused multiply-adds, picks either as critical_edge.)
+    const std::size_t e = bt::index(inside.stability.cop_edge);
+    EXPECT_LE(inside.stability.edge_angle_rad[e] - inside.stability.force_angle_rad, 1e-6) << k;
     ASSERT_EQ(inside.status, bt::QuasiStaticStatus::kOk);
     EXPECT_EQ(outside.status, bt::QuasiStaticStatus::kTipOver);
-    // The pair off the critical edge has let go.
-    const std::size_t e = bt::index(inside.stability.critical_edge);
+    // The pair off that edge has let go.
     double off_edge_N = 0;
     for (std::size_t i = 0; i < 4; ++i) {
       if (m.corner_lever_m[e][i] > 0) off_edge_N += inside.loads.load_N[i];
