@@ -20,15 +20,18 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   # The CAN codec is header-only templates over <cstdint>/<array>/<cmath>:
   # the fuzzer compiles it from core's headers with its own instrumentation.
   set(boomrt_core_include ${CMAKE_CURRENT_SOURCE_DIR}/../../core/include)
+  # The headers declare the shipped messages' instantiations extern; core/src/can defines
+  # them (the CAN area depends on no other), compiled here with the same instrumentation.
+  file(GLOB boomrt_can_sources ${CMAKE_CURRENT_SOURCE_DIR}/../../core/src/can/*.cpp)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-  add_executable(fuzz_can_rx fuzz_can_rx.cpp)
+  add_executable(fuzz_can_rx fuzz_can_rx.cpp ${boomrt_can_sources})
   target_include_directories(fuzz_can_rx PRIVATE ${boomrt_core_include})
   target_compile_options(fuzz_can_rx PRIVATE -g -O1 -fsanitize=fuzzer ${sanitizers})
   target_link_options(fuzz_can_rx PRIVATE -fsanitize=fuzzer ${sanitizers})
   boomrt_strict(fuzz_can_rx)
 
-  add_executable(make_seed_corpus make_seed_corpus.cpp)
+  add_executable(make_seed_corpus make_seed_corpus.cpp ${boomrt_can_sources})
   target_include_directories(make_seed_corpus PRIVATE ${boomrt_core_include})
   target_compile_options(make_seed_corpus PRIVATE ${sanitizers})
   target_link_options(make_seed_corpus PRIVATE ${sanitizers})

@@ -283,11 +283,11 @@ TEST(ForceAngle, SignAgreesWithCopMarginAndLiftOffQuasiStatic) {
     ++crossings;
     EXPECT_GT(inside.stability.force_angle_Nrad, 0.0);
     EXPECT_LT(outside.stability.force_angle_Nrad, 0.0);
-    // The edge the CoP leaves by is a critical one: its force angle is the minimum. (Near
-    // a corner of the wheel polygon two edges tie at zero, and rounding, e.g. aarch64's
-    // fused multiply-adds, picks either as critical_edge.)
+    // The edge the CoP leaves by. Its force angle is not compared: at the lift-off point
+    // both its support moment and the resultant's normal component are 0, an angle of
+    // 0/0 that rounding (aarch64's and armhf's fused multiply-adds) reads as 0 or as half
+    // a turn; near a corner of the wheel polygon another edge is then the critical one.
     const std::size_t e = bt::index(inside.stability.cop_edge);
-    EXPECT_LE(inside.stability.edge_angle_rad[e] - inside.stability.force_angle_rad, 1e-6) << k;
     ASSERT_EQ(inside.status, bt::QuasiStaticStatus::kOk);
     EXPECT_EQ(outside.status, bt::QuasiStaticStatus::kTipOver);
     // The pair off that edge has let go.

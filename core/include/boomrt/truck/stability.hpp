@@ -196,7 +196,9 @@ EdgeForceAngles<S> loaded_edge_force_angles(const TruckModel<S>& m, const WheelL
   for (std::size_t e = 0; e < kEdges; ++e) {
     S moment = S(0);
     for (std::size_t i = 0; i < kCorners; ++i) moment += loads.load_N[i] * m.corner_lever_m[e][i];
-    out.y[e] = moment;
+    // Loads are >= 0, so this moment is; at lift-off rounding (e.g. fused multiply-adds)
+    // can leave it a hair below 0, which the angle would read as half a turn.
+    out.y[e] = moment > S(0) ? moment : S(0);
     out.x[e] = normal_dot_force(m, e, f_r);
   }
   return out;
