@@ -207,11 +207,7 @@ struct RunTip {
     if (args.has("json")) {
       JsonWriter j;
       j.begin_object();
-      j.key("config").value(path);
-      j.key("target").numbers(target);
-      j.key("payload_kg").value(m.config.boom.payload.mass_kg);
-      j.key("slope_roll_rad").value(roll);
-      j.key("slope_pitch_rad").value(pitch);
+      write_inputs(j, path, "target", target, m.config.boom.payload.mass_kg, roll, pitch);
       j.key("platform_rad").value(platform);
       j.key("min_clearance_m").value(clearance);
       write_shape(j, best);
