@@ -13,6 +13,14 @@ export BOOMRT_ROOT="$root"
 export BOOMRT_JOBS="${BOOMRT_JOBS:-$(nproc)}"
 export BOOMRT_CACHE="${BOOMRT_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/boomrt}"
 mkdir -p "$BOOMRT_CACHE" build/logs
+# Every compile goes through ccache, its cache in BOOMRT_CACHE (outside the tree), so
+# a second run of the same sources in any clone recompiles only what changed. Paths
+# under the clone are hashed relative to it (CCACHE_BASEDIR).
+if scripts/install-deps.sh cache >/dev/null && command -v ccache >/dev/null; then
+  export CCACHE_DIR="$BOOMRT_CACHE/ccache" CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true CCACHE_MAXSIZE=5G
+  export CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache
+  ccache --zero-stats >/dev/null
+fi
 failed=0
 summary=()
 for stage in scripts/test.d/*.sh; do
@@ -40,5 +48,7 @@ done
 echo "==== summary ===="
 printf '%s\n' "${summary[@]}"
 passed=$(( ${#summary[@]} - failed ))
+command -v ccache >/dev/null && [ -n "${CCACHE_DIR:-}" ] &&
+  echo "ccache: $(ccache --print-stats 2>/dev/null | awk -F'\t' '$1=="direct_cache_hit"||$1=="preprocessed_cache_hit"{h+=$2} $1=="cache_miss"{m=$2} END{printf "%d hits, %d misses", h, m}')"
 echo "stages: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
