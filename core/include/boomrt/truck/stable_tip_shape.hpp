@@ -124,6 +124,9 @@ class StableTipShape {
   const TipShape<S, N>& naive() const { return candidate(result_.naive < 0 ? 0 : result_.naive); }
   const TipChain<S, N>& chain() const { return chain_; }
   S ground_z_truck_m() const { return ground_z_m_; }
+  // Points the search at another copy of its boom (a copied owner's own): same
+  // chain, state kept.
+  void rebind(const Model<S, N>& boom) { boom_ = &boom; }
 
  private:
   void evaluate(int k);
