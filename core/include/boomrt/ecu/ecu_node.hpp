@@ -34,6 +34,7 @@
 #include "boomrt/ecu/actuator_mode_wire.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "boomrt/ecu/tick_path.hpp"
+#include "boomrt/ecu/tip_move.hpp"
 #include "boomrt/ecu/transition_log.hpp"
 
 namespace boomrt::ecu {
@@ -61,6 +62,8 @@ struct EcuNodeCounters {
   std::uint32_t tilt_frames_ignored = 0;    // SSI2 from another source address, or with no
                                             // tilt sensor configured
   std::uint32_t attitude_invalid_ticks = 0; // ticks whose chassis attitude was not usable
+  std::uint32_t tip_requests = 0;           // tip set points with a new sequence (and rebalance requests)
+  std::uint32_t tip_units_deferred = 0;     // ticks a tip move waited for room (a costlier path ran)
 };
 
 // The chassis tilt sensor the node reads. present = false: no sensor, level ground
@@ -145,6 +148,13 @@ class EcuNode {
                                  std::uint64_t now_us) {
     const ExecutiveConfigError e = executive_.configure(boom, truck, config);
     if (e != ExecutiveConfigError::kOk) return e;
+    // Tip moves keep the envelope's warning level; a boom without a tip-space inverse
+    // refuses them (kUnsupported) and runs the rest as before.
+    truck_ = &truck;
+    TipMoveConfig<S> tip = tip_config_;
+    tip.shape.warning_margin_m = config.envelope.warning_margin;
+    (void)tip_move_.configure(boom, truck, config.stability, tip, config.reference);
+    tip_waypoint_pending_ = false;
     addressing_ = addressing;
     dispatcher_.configure(addressing, rx_config_, now_us);
     tilt_.configure(tilt_setup_.receiver, now_us);  // valid: set_tilt_sensor checked it
@@ -158,6 +168,17 @@ class EcuNode {
     last_sequence_ = 0;
     set_point_refused_ = false;
     return e;
+  }
+
+  // The tip moves' platform angle, clearance and tolerances (applied by the next
+  // configure(); the warning margin is always the envelope's).
+  void set_tip_move(const TipMoveConfig<S>& c) { tip_config_ = c; }
+
+  // A tip request, as a TipSetPoint with a new sequence makes one (tools and tests
+  // call it directly): started on the next step().
+  void request_tip(TipMoveMode mode, const Vec3<S>& tip_truck_m, S move_time_s) {
+    ++counters_.tip_requests;
+    tip_move_.request(mode, tip_truck_m, move_time_s);
   }
 
   // Receiver timeouts and counter jumps (applied by the next configure()).
@@ -217,6 +238,16 @@ class EcuNode {
       for (int i = 0; i < N; ++i) in_.set_point[i] = sp.position_rad_or_m[static_cast<std::size_t>(i)];
       in_.move_time_s = sp.move_time_s;
       ++counters_.set_points;
+      tip_move_.supersede();  // the operator's joint set point takes over
+      tip_waypoint_pending_ = false;
+    }
+    // A tip move's next waypoint, decided last tick, goes in as a set point.
+    const bool waypoint = tip_waypoint_pending_;
+    if (waypoint) {
+      ++in_.set_point_seq;
+      in_.set_point = tip_waypoint_;
+      in_.move_time_s = tip_waypoint_time_s_;
+      tip_waypoint_pending_ = false;
     }
     in_.reset_request = sp_fresh && sp.reset_request;
     counters_.reset_requests += static_cast<std::uint32_t>(in_.reset_request);
@@ -232,6 +263,7 @@ class EcuNode {
     counters_.overruns += overruns_since_last;
 
     const std::uint32_t refused_before = out_.counters.set_points_refused;
+    const std::uint32_t overload_before = out_.counters.overload_refused_set_points;
     if (executive_.step(in_, out_) == ExecutiveStatus::kNotConfigured) {
       // No configuration, no addressing: send nothing (the boom's command timeout holds it).
       ++counters_.unconfigured_ticks;
@@ -259,6 +291,28 @@ class EcuNode {
     paths_ = out_.paths | (telemetry_due ? tick_path::kTelemetry : TickPaths{0}) |
              (status_due || out_.fault.entered ? tick_path::kStatus : TickPaths{0}) |
              (status_due ? tick_path::kPayloadReport : TickPaths{0});
+
+    // The tip move, last: one unit of its work only on a tick that took none of the
+    // costlier paths, so no tick costs more than the bound (docs/runtime.md).
+    constexpr TickPaths kCostly = tick_path::kSetPointAtRest | tick_path::kReplanSearch | tick_path::kTransition |
+                                  tick_path::kTruckSeeded | tick_path::kPayloadUpdate | tick_path::kOverloadCheck |
+                                  tick_path::kTelemetry | tick_path::kStatus | tick_path::kPayloadReport;
+    TipMoveTick<S, N> t;
+    t.believed_boom = &executive_.believed_model();
+    t.q_estimate = out_.estimate.q;
+    t.q_target = executive_.reference_target();
+    t.reference_arrived = out_.reference.arrived;
+    t.state = out_.fault.state;
+    t.gravity_truck_mps2 = truck::gravity_in_truck(truck_->gravity_mps2, in_.attitude_measured ? in_.chassis_roll_rad : in_.slope_roll_rad,
+                                                   in_.attitude_measured ? in_.chassis_pitch_rad : in_.slope_pitch_rad);
+    t.waypoint_refused = waypoint && out_.counters.set_points_refused != refused_before;
+    t.waypoint_overload = waypoint && out_.counters.overload_refused_set_points != overload_before;
+    t.may_work = (paths_ & kCostly) == 0U;
+    const std::uint32_t units_before = tip_move_.counters().units;
+    const bool working = tip_move_.active() && (tip_move_.report().state != TipMoveState::kMoving);
+    counters_.tip_units_deferred += static_cast<std::uint32_t>(working && !t.may_work);
+    tip_waypoint_pending_ = tip_move_.step(t, tip_waypoint_, tip_waypoint_time_s_);
+    paths_ |= tip_move_.counters().units != units_before ? tick_path::kTipWork : TickPaths{0};
   }
 
   // The paths the last step() took (tick_path.hpp): the executive's and the telemetry's.
@@ -272,6 +326,7 @@ class EcuNode {
   const can::CanAddressing& addressing() const { return addressing_; }
   const Transitions& transitions() const { return transitions_; }
   const can::TiltSensorReceiver& tilt_sensor() const { return tilt_; }
+  const TipMove<S, N>& tip_move() const { return tip_move_; }
   const TiltSensorSetup& tilt_setup() const { return tilt_setup_; }
 
  private:
@@ -395,6 +450,12 @@ class EcuNode {
   bool set_point_refused_ = false;
   TickPaths paths_ = 0;
   EcuNodeCounters counters_{};
+  const truck::TruckModel<S>* truck_ = nullptr;
+  TipMoveConfig<S> tip_config_{};
+  TipMove<S, N> tip_move_{};
+  VecN<S, N> tip_waypoint_ = VecN<S, N>::Zero();
+  S tip_waypoint_time_s_ = S(0);
+  bool tip_waypoint_pending_ = false;
   Transitions transitions_{};
 };
 

@@ -564,6 +564,8 @@ class Executive {
   const control::PayloadCounters& payload_counters() const { return payload_estimator_.counters(); }
   // The boom as the executive models it now (the payload it believes).
   const Model<S, N>& believed_model() const { return model_; }
+  // Where the reference comes to rest: the present move's set point (or where it holds).
+  const VecN<S, N>& reference_target() const { return reference_.target(); }
 
  private:
 

@@ -26,6 +26,7 @@ constexpr TickPaths kOverloadCheck = 1U << 11;    // overloaded: a set point's m
 constexpr TickPaths kTelemetry = 1U << 12;        // the EcuNode's 100 Hz slot: four more messages
 constexpr TickPaths kStatus = 1U << 13;           // heartbeat and status (10 Hz or a change of state)
 constexpr TickPaths kPayloadReport = 1U << 14;    // the 10 Hz payload report
+constexpr TickPaths kTipWork = 1U << 15;          // one unit of a tip move's search or path check
 }  // namespace tick_path
 
 // The class a tick is counted under.
@@ -37,12 +38,14 @@ enum class TickPathClass : std::uint8_t {
   kTransition,    // a change of state, the ride model's seeding
   kSetPoint,      // a set point at rest, an overload check, envelope slowing
   kReplan,        // a share of a replan's search
+  kTip,           // a unit of a tip move's search or path check
 };
-constexpr int kTickPathClasses = 7;
+constexpr int kTickPathClasses = 8;
 
 constexpr TickPathClass tick_path_class(TickPaths p) {
   using namespace tick_path;
   if ((p & kReplanSearch) != 0U) return TickPathClass::kReplan;
+  if ((p & kTipWork) != 0U) return TickPathClass::kTip;
   if ((p & (kSetPointAtRest | kOverloadCheck | kEnvelopeSlowing)) != 0U) return TickPathClass::kSetPoint;
   if ((p & (kTransition | kTruckSeeded)) != 0U) return TickPathClass::kTransition;
   if ((p & (kSamplesMissing | kReacquired | kAttitudeInvalid | kNotRunning)) != 0U) return TickPathClass::kInputFault;
@@ -60,6 +63,7 @@ inline const char* to_string(TickPathClass c) {
     case TickPathClass::kTransition: return "transition";
     case TickPathClass::kSetPoint: return "set_point";
     case TickPathClass::kReplan: return "replan";
+    case TickPathClass::kTip: return "tip";
   }
   return "?";
 }
