@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "boomrt/dynamics/boom.hpp"
 #include "boomrt/machine_file/machine_config.hpp"
@@ -232,11 +233,137 @@ TEST(StableTipShape, SpreadOverStepsItGivesTheSameChoice) {
   ASSERT_EQ(spread.begin(target, g, VecN<double, 5>::Zero()), bt::TipShapeVerdict::kOk);
   int steps = 0;
   while (!spread.step(2)) ++steps;
-  EXPECT_EQ(steps + 1, (a.candidates + 1) / 2);
+  EXPECT_EQ(steps + 1, (spread.steps_total() + 1) / 2);
   EXPECT_EQ(spread.chosen().q, whole.chosen().q);
   EXPECT_EQ(spread.result().chosen, a.chosen);
   EXPECT_EQ(spread.result().naive, a.naive);
   EXPECT_EQ(spread.result().evaluated, a.candidates);
+}
+
+void expect_same_shape(const bt::TipShape<double, 5>& a, const bt::TipShape<double, 5>& b, int k) {
+  EXPECT_EQ(a.q, b.q) << "candidate " << k;
+  EXPECT_EQ(a.tip_truck_m, b.tip_truck_m) << "candidate " << k;
+  EXPECT_EQ(a.extension_m, b.extension_m) << "candidate " << k;
+  EXPECT_EQ(a.turntable, b.turntable) << "candidate " << k;
+  EXPECT_EQ(a.elbow, b.elbow) << "candidate " << k;
+  EXPECT_EQ(a.solve, b.solve) << "candidate " << k;
+  EXPECT_EQ(a.feasible, b.feasible) << "candidate " << k;
+  EXPECT_EQ(a.clearance_m, b.clearance_m) << "candidate " << k;
+  EXPECT_EQ(a.min_load_ratio, b.min_load_ratio) << "candidate " << k;
+  EXPECT_EQ(a.cop_margin_m, b.cop_margin_m) << "candidate " << k;
+  EXPECT_EQ(a.tips_over, b.tips_over) << "candidate " << k;
+}
+
+void expect_same_result(const bt::TipShapeResult<double, 5>& a, const bt::TipShapeResult<double, 5>& b) {
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.chosen, b.chosen);
+  EXPECT_EQ(a.naive, b.naive);
+  EXPECT_EQ(a.chosen_meets_warning, b.chosen_meets_warning);
+  EXPECT_EQ(a.candidates, b.candidates);
+  EXPECT_EQ(a.evaluated, b.evaluated);
+  EXPECT_EQ(a.feasible, b.feasible);
+}
+
+// A search is a fixed number of units whatever the target; done in steps of 1, 2 or 3
+// units it gives every candidate and the result bit for bit as the search done at once.
+TEST(StableTipShape, InStepsOfOneTwoOrThreeUnitsItIsTheSearchDoneAtOnce) {
+  using Search = bt::StableTipShape<double, 5>;
+  const Machine m = load(238.5);
+  Search whole, spread;
+  ASSERT_EQ(whole.configure(m.boom, m.truck, m.cfg.stability, shape_config(m)), TipChainError::kOk);
+  ASSERT_EQ(spread.configure(m.boom, m.truck, m.cfg.stability, shape_config(m)), TipChainError::kOk);
+  static_assert(Search::kMaxSteps == 49 * 4 + 8 * (6 + 1), "scan, then 6 bisection steps and a score a slot");
+  ASSERT_EQ(spread.steps_total(), Search::kMaxSteps);
+  const Vec3<double> g = bt::gravity_in_truck(m.truck.gravity_mps2, 5.0 * kPi / 180.0, -2.0 * kPi / 180.0);
+  std::vector<Vec3<double>> targets = envelope_targets(m, 12, 31);
+  targets.push_back(Vec3<double>(-1.2, 30.0, 3.0));  // out of reach: every unit still runs
+  targets.push_back(Vec3<double>(-0.2, 0.0, 8.6));   // only outside the joint limits
+  VecN<double, 5> q_now;
+  q_now << 1.0, 0.5, 0.2, 0.3, -0.7;
+  int found = 0;
+  for (const Vec3<double>& target : targets) {
+    const auto& a = whole.solve(target, g, q_now);
+    found += a.verdict == bt::TipShapeVerdict::kOk;
+    for (const int budget : {1, 2, 3}) {
+      ASSERT_EQ(spread.begin(target, g, q_now), bt::TipShapeVerdict::kOk);
+      int calls = 0;
+      while (!spread.done()) {
+        ++calls;
+        const bool last = spread.step(budget);
+        EXPECT_EQ(last, spread.done());
+        if (!last) {
+          EXPECT_EQ(spread.result().chosen, -1) << "a choice before the search is done";
+        }
+      }
+      EXPECT_EQ(calls, (Search::kMaxSteps + budget - 1) / budget) << "budget " << budget;
+      EXPECT_TRUE(spread.step(budget));  // done stays done
+      expect_same_result(spread.result(), a);
+      for (int k = 0; k < a.candidates; ++k) expect_same_shape(spread.candidate(k), whole.candidate(k), k);
+    }
+  }
+  EXPECT_GE(found, 10);
+  // A refusal needs no step.
+  EXPECT_EQ(spread.begin(Vec3<double>(2.0, 5.0, -m.truck.cg_height_m), g, q_now), bt::TipShapeVerdict::kBelowGround);
+  EXPECT_TRUE(spread.done());
+}
+
+// What a path planner asks of a pose is what the search computed for its candidates,
+// and asking between a search's steps changes nothing of it.
+TEST(StableTipShape, ThePlannersQueriesAreTheSearchsOwnComputations) {
+  const Machine m = load(159.0);
+  bt::TipShapeConfig<double> sc = shape_config(m);
+  sc.clearance_m = 0.45;
+  bt::StableTipShape<double, 5> whole, spread;
+  ASSERT_EQ(whole.configure(m.boom, m.truck, m.cfg.stability, sc), TipChainError::kOk);
+  ASSERT_EQ(spread.configure(m.boom, m.truck, m.cfg.stability, sc), TipChainError::kOk);
+  EXPECT_EQ(whole.config().clearance_m, 0.45);
+  EXPECT_EQ(whole.config().warning_margin_m, sc.warning_margin_m);
+  const double roll = 4.0 * kPi / 180.0;
+  const Vec3<double> g = bt::gravity_in_truck(m.truck.gravity_mps2, roll, 0.0);
+  const Vec3<double> target = envelope_targets(m, 1, 9)[0];
+  const auto& a = whole.solve(target, g, VecN<double, 5>::Zero());
+  ASSERT_EQ(a.verdict, bt::TipShapeVerdict::kOk);
+  EXPECT_EQ(whole.target(), target);
+  EXPECT_EQ(whole.gravity(), g);
+  int solved = 0;
+  for (int k = 0; k < a.candidates; ++k) {
+    const auto& c = whole.candidate(k);
+    if (c.solve != TipSolveStatus::kOk) continue;
+    ++solved;
+    EXPECT_EQ(whole.clearance_of(c.q), c.clearance_m);
+    EXPECT_EQ(whole.clears_ground(c.q), c.feasible);
+    if (!c.feasible) continue;
+    bt::TipShape<double, 5> out;
+    whole.score_pose(c.q, out);
+    EXPECT_EQ(out.min_load_ratio, c.min_load_ratio);
+    EXPECT_EQ(out.cop_margin_m, c.cop_margin_m);
+    EXPECT_EQ(out.tips_over, c.tips_over);
+  }
+  EXPECT_GT(solved, 10);
+
+  // Any pose: the lowest joint origin or the tip, and the loads tool's score.
+  VecN<double, 5> q;
+  q << 2.0, 0.1, -0.2, 0.5, -0.3;
+  Data<double, 5> d;
+  forward_kinematics(m.boom, d, q);
+  double lowest = (m.boom.mount_position_m + m.boom.R_mount * d.p0_tool_m).z();
+  for (int i = 0; i < 5; ++i) lowest = std::fmin(lowest, m.boom.mount_position_m.z() + d.p0_m[static_cast<std::size_t>(i)].z());
+  EXPECT_NEAR(whole.clearance_of(q), lowest + m.truck.cg_height_m, 1e-12);
+  EXPECT_EQ(whole.clears_ground(q), lowest + m.truck.cg_height_m >= 0.45);
+  bt::TipShape<double, 5> out;
+  whole.score_pose(q, out);
+  const bt::Stability<double> s = loads_tool_score(m, q, roll, 0.0);
+  EXPECT_NEAR(out.min_load_ratio, s.min_load_ratio, 1e-9);
+  EXPECT_NEAR(out.cop_margin_m, s.cop_margin_m, 1e-9);
+  EXPECT_EQ(out.tips_over, s.tip_over);
+
+  ASSERT_EQ(spread.begin(target, g, VecN<double, 5>::Zero()), bt::TipShapeVerdict::kOk);
+  while (!spread.step(1)) {
+    (void)spread.clearance_of(q);
+    spread.score_pose(q, out);
+  }
+  expect_same_result(spread.result(), a);
+  for (int k = 0; k < a.candidates; ++k) expect_same_shape(spread.candidate(k), whole.candidate(k), k);
 }
 
 }  // namespace

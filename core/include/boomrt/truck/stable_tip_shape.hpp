@@ -22,10 +22,14 @@
 //     the larger CoP margin;
 //   - the naive shape, for comparison, is what a tip controller without the search
 //     gives: the feasible candidate closest to the present joint positions.
-// Bounded cost: step(budget) evaluates at most `budget` candidates, so the search can
-// be spread over ticks. A scan candidate costs one closed-form inverse and forward
-// kinematics, plus, when feasible, a static RNEA and the five-contact-set quasi-static
-// solve; a boundary slot costs kBisectSteps more inverses. No allocation.
+// Bounded cost: the search is a fixed sequence of units of work, steps_total() of them
+// (at most kMaxSteps), and step(budget) does `budget` more, so it can be spread over
+// ticks, step(1) a tick. A unit is one scan candidate (one closed-form inverse and
+// forward kinematics, plus, when feasible, a static RNEA and the five-contact-set
+// quasi-static solve), one bisection step of a boundary slot (one inverse and forward
+// kinematics) or a boundary slot's final score (the RNEA and the quasi-static solve):
+// no unit costs more than one scored candidate. The choice is kept up to date as each
+// candidate is final, so the last unit adds only a few comparisons. No allocation.
 #include <cstdint>
 #include <limits>
 
@@ -92,6 +96,10 @@ class StableTipShape {
   static constexpr int kBisectSteps = 6;
   static constexpr int kBoundarySlots = kBranches * 2;
   static constexpr int kMaxCandidates = kExtensionSamples * kBranches + kBoundarySlots;
+  // A boundary slot's units: its kBisectSteps bisection steps, then its score.
+  static constexpr int kStepsPerSlot = kBisectSteps + 1;
+  // The units of a search with a telescope (the most): step(1) calls until done().
+  static constexpr int kMaxSteps = kExtensionSamples * kBranches + kBoundarySlots * kStepsPerSlot;
 
   // The boom (with the payload it carries, e.g. the estimated one), the truck and the
   // search's constants. The boom and truck must outlive the search.
@@ -104,17 +112,48 @@ class StableTipShape {
   // kBelowGround, kNotConfigured); otherwise kOk and step() does the rest.
   TipShapeVerdict begin(const Vec3<S>& tip_truck_m, const Vec3<S>& gravity_truck_mps2, const VecN<S, N>& q_now);
 
-  // Evaluates up to `budget` more candidates; true once all are evaluated and the
-  // result is final.
+  // Does up to `budget` more units of work; true once all are done and the result is
+  // final (at once after a refused begin()).
   bool step(int budget);
-  bool done() const { return next_ >= candidates_; }
+  bool done() const { return next_ >= steps_; }
+  // The units of a search begun with kOk on this chain, whatever the target: done()
+  // after exactly this many step(1) calls (ceil(steps_total() / b) calls of step(b)).
+  // kMaxSteps with a telescope, kBranches without one (a scan of one sample); 0 on a
+  // refused chain.
+  int steps_total() const {
+    if (boom_ == nullptr || chain_.error() != TipChainError::kOk) return 0;
+    return chain_.has_free_joint() ? kMaxSteps : samples_ * kBranches;
+  }
 
   // The whole search at once (tools and tests).
   const TipShapeResult<S, N>& solve(const Vec3<S>& tip_truck_m, const Vec3<S>& gravity_truck_mps2,
                                     const VecN<S, N>& q_now) {
-    if (begin(tip_truck_m, gravity_truck_mps2, q_now) == TipShapeVerdict::kOk) (void)step(candidates_);
+    if (begin(tip_truck_m, gravity_truck_mps2, q_now) == TipShapeVerdict::kOk) (void)step(steps_);
     return result_;
   }
+
+  // What a path planner asks of a joint vector q, by the search's own computations
+  // (after configure(); at any time, also between a search's steps, which they do not
+  // disturb):
+  //   - clearance_of: the lowest point of the boom's centre line (every joint origin
+  //     and the tip) above the ground the truck stands on [m];
+  //   - clears_ground: whether that is at least config().clearance_m;
+  //   - score_pose: the boom held still at q, the truck's quasi-static wheel loads with
+  //     the gravity of the last begin(): writes out.min_load_ratio, out.cop_margin_m
+  //     and out.tips_over, nothing else.
+  // No allocation: they share the search's workspace. clearance_of is NaN (and
+  // clears_ground false) before configure().
+  S clearance_of(const VecN<S, N>& q) const {
+    Vec3<S> tip;
+    return centre_line_clearance(q, tip);
+  }
+  bool clears_ground(const VecN<S, N>& q) const { return clearance_of(q) >= config_.clearance_m; }
+  void score_pose(const VecN<S, N>& q, TipShape<S, N>& out) const;
+
+  const TipShapeConfig<S>& config() const { return config_; }
+  // The last begin()'s target and gravity (truck axes), zero before the first.
+  const Vec3<S>& target() const { return target_truck_m_; }
+  const Vec3<S>& gravity() const { return gravity_truck_; }
 
   const TipShapeResult<S, N>& result() const { return result_; }
   const TipShape<S, N>& candidate(int k) const { return shapes_[static_cast<std::size_t>(k)]; }
@@ -126,29 +165,49 @@ class StableTipShape {
   S ground_z_truck_m() const { return ground_z_m_; }
 
  private:
-  void evaluate(int k);
-  void refine_boundary(int slot);
+  void run_unit(int u);
+  void evaluate_sample(int k);
+  void open_boundary(int slot);
+  void bisect_boundary(int slot);
+  void close_boundary(int slot);
   bool reach(TipShape<S, N>& c);  // solve and check clearance: true when feasible
-  void score(TipShape<S, N>& c);
+  void score(TipShape<S, N>& c);  // a feasible candidate: score_pose and count it
+  void fold(int k);               // candidate k is final: into the running choice
   void finish();
+  S centre_line_clearance(const VecN<S, N>& q, Vec3<S>& tip_truck_m) const;
 
   const Model<S, N>* boom_ = nullptr;
   const TruckModel<S>* truck_ = nullptr;
   StabilityThresholds<S> thresholds_{};
   TipShapeConfig<S> config_{};
   TipChain<S, N> chain_{};
-  Data<S, N> data_{};
+  // The forward kinematics and RNEA workspace. Nothing in it outlives one unit of work
+  // or one call of the public queries, so the const queries may use it too.
+  mutable Data<S, N> data_{};
   S ground_z_m_ = S(0);  // the ground plane in truck axes (the contact patches' height)
 
+  Vec3<S> target_truck_m_ = Vec3<S>::Zero();
   Vec3<S> target0_m_ = Vec3<S>::Zero();  // the target in frame 0
   Vec3<S> gravity_truck_ = Vec3<S>::Zero();
   VecN<S, N> q_now_ = VecN<S, N>::Zero();
   int samples_ = 1;
   int scan_ = 0;  // scan candidates: samples_ x kBranches
   int candidates_ = 0;
-  int next_ = 0;
+  int steps_ = 0;  // units of this search (0 after a refusal)
+  int next_ = 0;   // the next unit
   std::array<TipShape<S, N>, kMaxCandidates> shapes_{};
   TipShapeResult<S, N> result_{};
+
+  // The boundary slot being bisected (between its units).
+  bool slot_open_ = false;
+  S slot_in_m_ = S(0), slot_out_m_ = S(0);  // the feasible and infeasible ends
+  S slot_start_m_ = S(0);                   // the scan sample's extension it started from
+  TipShape<S, N> probe_{};
+
+  // The running choice over the final candidates, in index order (finish() reads it).
+  bool any_solved_ = false, any_inside_ = false, warned_exists_ = false;
+  int best_warned_ = -1, best_any_ = -1, nearest_ = -1;
+  S nearest_distance_ = S(0);
 };
 
 }  // namespace truck
