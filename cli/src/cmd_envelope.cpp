@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "boomrt/machine_file/tip_shape_config.hpp"
 #include "boomrt/platform/shutdown_signal.hpp"
 #include "boomrt/sim/gnuplot.hpp"
 #include "gnuplot_figure.hpp"
@@ -96,10 +97,9 @@ PlotOutcome plot_envelope(const std::string& png, const std::vector<Row>& rows, 
 template <int N>
 bool morph_rows(const LoadedMachine<N>& m, const truck::TruckModel<double>& tm, double roll, double pitch,
                 VecN<double, N> q, std::vector<Row>& rows) {
-  truck::TipShapeConfig<double> sc;
-  sc.warning_margin_m = m.config.control.executive.envelope.warning_margin;
   Data<double, N> data;
-  sc.platform_rad = tip_pose(m.model, data, q).platform_rad;
+  const truck::TipShapeConfig<double> sc =
+      config::tip_shape_config_from(m.config, tip_pose(m.model, data, q).platform_rad);
   truck::StableTipShape<double, N> search;
   const TipChainError e = search.configure(m.model, tm, m.config.stability, sc);
   if (e != TipChainError::kOk) {

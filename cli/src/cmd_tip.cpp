@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "boomrt/machine_file/tip_shape_config.hpp"
 #include "boomrt/sim/json_writer.hpp"
 #include "boomrt/sim/truck_eval.hpp"
 #include "boomrt/truck/stable_tip_shape.hpp"
@@ -182,10 +183,7 @@ struct RunTip {
     }
     truck::TruckModel<double> tm;
     if (!build_truck_model(m, tm)) return config::kConfigExitCode;
-    truck::TipShapeConfig<double> sc;
-    sc.platform_rad = platform;
-    sc.clearance_m = clearance;
-    sc.warning_margin_m = m.config.control.executive.envelope.warning_margin;
+    const truck::TipShapeConfig<double> sc = config::tip_shape_config_from(m.config, platform, clearance);
     truck::StableTipShape<double, N> search;
     const TipChainError ce = search.configure(m.model, tm, m.config.stability, sc);
     if (ce != TipChainError::kOk) {
