@@ -347,7 +347,9 @@ TEST(StableTipShape, ThePlannersQueriesAreTheSearchsOwnComputations) {
   Data<double, 5> d;
   forward_kinematics(m.boom, d, q);
   double lowest = (m.boom.mount_position_m + m.boom.R_mount * d.p0_tool_m).z();
-  for (int i = 0; i < 5; ++i) lowest = std::fmin(lowest, m.boom.mount_position_m.z() + d.p0_m[static_cast<std::size_t>(i)].z());
+  for (int i = 0; i < 5; ++i) {
+    lowest = std::fmin(lowest, m.boom.mount_position_m.z() + d.p0_m[static_cast<std::size_t>(i)].z());
+  }
   EXPECT_NEAR(whole.clearance_of(q), lowest + m.truck.cg_height_m, 1e-12);
   EXPECT_EQ(whole.clears_ground(q), lowest + m.truck.cg_height_m >= 0.45);
   bt::TipShape<double, 5> out;
