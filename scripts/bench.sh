@@ -5,7 +5,8 @@
 # then the ECU tick's instruction count for three input sets (executive alone, and the
 # whole EcuNode tick: frames in, one tick, frames out), which must agree within 1 %;
 # then the EcuNode tick's paths (tests/bench/ecu_node_paths.hpp): the instructions of
-# one tick taking each, the worst marked, and its ratio to the steady tick.
+# one tick taking each, the worst marked, and its ratio to the steady tick; and the
+# costliest single step(1) of the tip-shape search.
 # usage: scripts/bench.sh [BENCHMARK_FILTER_REGEX]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -32,6 +33,18 @@ path_tick() {
   LD_BIND_NOW=1 valgrind --tool=callgrind --callgrind-out-file=/dev/null --toggle-collect='*measured_tick*' \
     build/release/tests/bench/boomrt-callcount "path:$1" "$2" </dev/null 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
 }
+# The costliest single step(1) of the tip-shape search: every step of 8 searches
+# passes through measured_tip_step, and callgrind dumps each one (--dump-after takes
+# the function's full name); the largest dump is the worst step.
+tip_step_worst() {
+  local dir
+  dir="$(mktemp -d)"
+  LD_BIND_NOW=1 valgrind --tool=callgrind --callgrind-out-file="$dir/cg.out" --toggle-collect='*measured_tip_step*' \
+    --dump-after='(anonymous namespace)::measured_tip_step(boomrt::truck::StableTipShape<double, 5, 49>&)' \
+    build/release/tests/bench/boomrt-callcount tip_shape_step_worst 8 >/dev/null 2>&1
+  cat "$dir"/cg.out.* | sed -n 's/^summary: *\([0-9]*\).*/\1/p' | sort -n | tail -1
+  rm -rf "$dir"
+}
 paths_table="$(mktemp)"
 trap 'rm -f "$json" "$paths_table"' EXIT
 while IFS=$'\t' read -r name what; do
@@ -56,7 +69,8 @@ done
 
 python3 - "$json" "${ins[rnea]}" "${ins[mass_matrix]}" "${ins[forward_dynamics]}" "${ins[kdl_rnea]}" \
   "${ins[tick_a]}" "${ins[ecu_node_a]}" "${ins[tick_a]},${ins[tick_b]},${ins[tick_c]}" \
-  "${ins[ecu_node_a]},${ins[ecu_node_b]},${ins[ecu_node_c]}" "$paths_table" "${ins[replan_search_at_once]}" <<'PY'
+  "${ins[ecu_node_a]},${ins[ecu_node_b]},${ins[ecu_node_c]}" "$paths_table" "${ins[replan_search_at_once]}" \
+  "$(tip_step_worst)" <<'PY'
 import json, sys
 data = json.load(open(sys.argv[1]))
 ins = dict(zip(["BM_boomrt_rnea", "BM_boomrt_mass_matrix", "BM_boomrt_forward_dynamics", "BM_kdl_rnea",
@@ -89,6 +103,8 @@ if worst and steady:
     r = counts[worst] / steady
     print(f"\nworst tick ({worst}) / steady tick: {r:.2f}x ({'within' if r <= 2.0 else 'NOT within'} 2x)")
 print(f"a replan's whole search done at once (12 candidates x 5 joints, none found): {sys.argv[11]} instructions")
+print(f"the tip-shape search's costliest step(1) (8 targets x 252 steps): {sys.argv[12]} instructions"
+      + (f", {int(sys.argv[12]) / steady:.2f}x steady" if steady and sys.argv[12] else ""))
 # The worst tick runs on a fresh copy of the node each iteration (manual time):
 # compare it with the steady tick through the same harness, and with the plain one.
 med = {k.replace("/manual_time", ""): v for k, v in med.items()}

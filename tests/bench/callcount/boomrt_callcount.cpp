@@ -6,6 +6,9 @@
 // tick that takes the path through measured_tick(), K-th occurrence (0: the
 // scenario's own); scripts/bench.sh counts that function alone
 // (callgrind --toggle-collect), which is the tick's cost. "path:list" prints the names.
+// tip_shape_step_worst K passes every step(1) of K tip-shape searches through
+// measured_tip_step(); callgrind dumps each (--dump-after) and the costliest is the
+// worst step (scripts/bench.sh).
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +19,7 @@
 #include <cmath>
 
 #include "boomrt/control/replan_search.hpp"
+#include "boomrt/machine_file/tip_shape_config.hpp"
 #include "boomrt/truck/stable_tip_shape.hpp"
 #include "boomrt/ecu/executive.hpp"
 #include "ecu_node_bench.hpp"
@@ -175,9 +179,9 @@ struct TipShapeBench {
         !build_model(cfg.boom, model).ok() || truck::build_truck(cfg.truck, truck, nullptr) != truck::BuildStatus::kOk) {
       std::abort();
     }
-    truck::TipShapeConfig<double> sc;
-    sc.warning_margin_m = cfg.control.executive.envelope.warning_margin;
-    if (search.configure(model, truck, cfg.stability, sc) != TipChainError::kOk) std::abort();
+    if (search.configure(model, truck, cfg.stability, config::tip_shape_config_from(cfg)) != TipChainError::kOk) {
+      std::abort();
+    }
     gravity = truck::gravity_in_truck(truck.gravity_mps2, 0.0, 0.0);
     for (std::size_t i = 0; i < targets.size(); ++i) {
       const double a = 2.0 * 3.14159265358979323846 * static_cast<double>(i) / 8.0 + 0.3;
@@ -192,7 +196,7 @@ TipShapeBench& tip_shape_bench() {
   return b;
 }
 
-// One whole search (204 candidates) per call.
+// One whole search (204 candidates, 252 steps) per call.
 void run_tip_shape_search(long k_calls) {
   TipShapeBench& b = tip_shape_bench();
   for (long k = 0; k < k_calls; ++k) {
@@ -237,6 +241,35 @@ void run_tip_shape_inverse(long k_calls) {
   }
 }
 
+// One step(1) of a search, the unit the ECU takes a tick. noinline: callgrind toggles
+// its collection on this function's entry and exit, and with --dump-after on it
+// writes one profile a step.
+__attribute__((noinline)) bool measured_tip_step(truck::StableTipShape<double, 5>& search) {
+  return search.step(1);
+}
+
+// Every step(1) of K whole searches (the 8 targets in turn), each through
+// measured_tip_step: under callgrind with --toggle-collect and --dump-after on it,
+// each step is a dump of its own and the costliest dump is the worst step
+// (scripts/bench.sh). Prints the steps a search took.
+void run_tip_shape_step_worst(long k_calls) {
+  TipShapeBench& b = tip_shape_bench();
+  int steps = 0;
+  for (long k = 0; k < k_calls; ++k) {
+    if (b.search.begin(b.targets[static_cast<std::size_t>(k) % 8], b.gravity, VecN<double, 5>::Zero()) !=
+        truck::TipShapeVerdict::kOk) {
+      std::abort();
+    }
+    steps = 0;
+    do {
+      ++steps;
+    } while (!measured_tip_step(b.search));
+    if (steps != b.search.steps_total() || b.search.result().verdict != truck::TipShapeVerdict::kOk) std::abort();
+    g_sink = g_sink + b.search.chosen().min_load_ratio;
+  }
+  std::printf("tip_shape_step_worst: %ld searches of %d steps\n", k_calls, steps);
+}
+
 struct Entry {
   const char* name;
   void (*run)(long);
@@ -256,6 +289,7 @@ const Entry kEntries[] = {
     {"tip_shape_search", run_tip_shape_search},
     {"tip_shape_scored_candidate", run_tip_shape_scored_candidate},
     {"tip_shape_inverse", run_tip_shape_inverse},
+    {"tip_shape_step_worst", run_tip_shape_step_worst},
 #if BOOMRT_HAVE_KDL
     {"kdl_rnea", run_kdl_rnea},
 #endif
