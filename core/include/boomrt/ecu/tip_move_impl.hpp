@@ -403,12 +403,8 @@ bool TipMove<S, N, K>::next_path() {
 template <typename S, int N, int K>
 void TipMove<S, N, K>::sample(const VecN<S, N>& q, S& margin, S& clearance, S& deviation) {
   margin = truck::applied_cop_margin(*truck_, truck::held_boom_cg_wrench(model_, data_, q, gravity_), gravity_);
-  const Vec3<S> tip = tip_truck(q);  // forward kinematics: data_ has every joint origin
-  S lowest = tip.z();
-  for (int i = 0; i < N; ++i) {
-    lowest = std::fmin(lowest, model_.mount_position_m.z() + data_.p0_m[static_cast<std::size_t>(i)].z());
-  }
-  clearance = lowest - search_.ground_z_truck_m();
+  const Vec3<S> tip = tip_truck(q);
+  clearance = search_.clearance_of(q);
   deviation = (tip - target_).norm();
 }
 
