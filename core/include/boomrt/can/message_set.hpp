@@ -14,6 +14,8 @@
 //   PayloadEstimate   0x35 (0xFF35)       4    ECU     1       10 Hz
 //   SetPoint          0x40+k (0xFF40+k)   3    operator 1+(N+1)/2 10 Hz
 //   JointEfforts      0x50+k (0xFF50+k)   3    boom    (N+1)/2 100 Hz
+//   TipSetPoint       0x60..0x62          3    operator 3      10 Hz
+//   TipStatus         0x63..0x64          4    ECU     2       10 Hz
 // docs/can.md and config/boomrt.dbc describe every bit.
 #include "boomrt/can/cg_wrench.hpp"
 #include "boomrt/can/controller_status.hpp"
@@ -25,6 +27,8 @@
 #include "boomrt/can/payload_estimate.hpp"
 #include "boomrt/can/set_point.hpp"
 #include "boomrt/can/stability.hpp"
+#include "boomrt/can/tip_set_point.hpp"
+#include "boomrt/can/tip_status.hpp"
 #include "boomrt/can/wheel_loads.hpp"
 
 namespace boomrt::can {
@@ -43,6 +47,8 @@ enum class MessageKind : std::uint8_t {
   kSetPoint,
   kJointEfforts,
   kPayloadEstimate,
+  kTipSetPoint,
+  kTipStatus,
 };
 
 constexpr const char* to_string(MessageKind k) {
@@ -60,6 +66,8 @@ constexpr const char* to_string(MessageKind k) {
     case MessageKind::kSetPoint: return "SetPoint";
     case MessageKind::kJointEfforts: return "JointEfforts";
     case MessageKind::kPayloadEstimate: return "PayloadEstimate";
+    case MessageKind::kTipSetPoint: return "TipSetPoint";
+    case MessageKind::kTipStatus: return "TipStatus";
   }
   return "?";
 }
@@ -78,6 +86,8 @@ struct MessageSet {
   using SetPoint = SetPointMessage<S, N>;
   using Efforts = JointEffortsMessage<S, N>;
   using Payload = PayloadEstimateMessage<S>;
+  using TipSetPoint = TipSetPointMessage<S>;
+  using TipStatus = TipStatusMessage<S>;
 };
 
 // The message a group extension belongs to (kNone for an unused one); which
@@ -98,6 +108,10 @@ constexpr MessageKind message_kind(std::uint8_t group_extension) {
   if (g == ge::kPayloadEstimate) return MessageKind::kPayloadEstimate;
   if (g >= ge::kSetPoint && g < ge::kSetPoint + 1 + frames) return MessageKind::kSetPoint;
   if (g >= ge::kJointEfforts && g < ge::kJointEfforts + frames) return MessageKind::kJointEfforts;
+  if (g >= ge::kTipSetPoint && g < ge::kTipSetPoint + TipSetPointMessage<double>::kSpec.frames) {
+    return MessageKind::kTipSetPoint;
+  }
+  if (g >= ge::kTipStatus && g < ge::kTipStatus + TipStatusMessage<double>::kSpec.frames) return MessageKind::kTipStatus;
   return MessageKind::kNone;
 }
 

@@ -3,12 +3,24 @@
 // the last complete value and when it arrived. Fixed size, no heap.
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 #include "boomrt/can/e2e_receiver.hpp"
 #include "boomrt/can/message_codec.hpp"
 #include "boomrt/can/sample_assembler.hpp"
 
 namespace boomrt::can {
+
+namespace detail {
+// M::kOutOfRangeUsable = false: a frame that decodes out of range (an undefined enum
+// value, a field beyond its range) is counted and dropped, never part of a sample.
+// Without it such a frame's clamped or substituted value is used.
+template <class M, class = void>
+struct out_of_range_usable : std::true_type {};
+template <class M>
+struct out_of_range_usable<M, std::void_t<decltype(M::kOutOfRangeUsable)>>
+    : std::bool_constant<M::kOutOfRangeUsable> {};
+}  // namespace detail
 
 template <class M>
 class MessageSlot {
@@ -43,6 +55,10 @@ class MessageSlot {
             : 0U;
     const E2EStatus st = rx_[index].on_checked(decode_status, alive_counter(f), now_us);
     if (!usable(st)) return st;
+    if (decode_status == DecodeStatus::kOutOfRange && !detail::out_of_range_usable<M>::value) {
+      ++out_of_range_dropped_;  // the E2E check passed: the sender is alive, the value unusable
+      return st;
+    }
     staging_ = tmp;
     if (assembler_.add(index, info.alive_counter)) {
       value_ = staging_;
@@ -77,6 +93,8 @@ class MessageSlot {
   std::uint64_t value_time_us() const { return value_time_us_; }
   const E2EReceiver& receiver(unsigned frame_index) const { return rx_[frame_index]; }
   const SampleAssembler<kFrames>& assembler() const { return assembler_; }
+  // Frames dropped for a field out of range (messages with kOutOfRangeUsable = false).
+  std::uint32_t out_of_range_dropped() const { return out_of_range_dropped_; }
 
  private:
   std::array<E2EReceiver, kFrames> rx_{};
@@ -86,6 +104,7 @@ class MessageSlot {
   std::uint64_t value_time_us_ = 0;
   bool fresh_ = false;
   bool have_value_ = false;
+  std::uint32_t out_of_range_dropped_ = 0;  // monotonic
 };
 
 }  // namespace boomrt::can

@@ -32,6 +32,9 @@ constexpr std::uint8_t kEnvelopeStatus = 0x34;
 constexpr std::uint8_t kPayloadEstimate = 0x35;
 constexpr std::uint8_t kSetPoint = 0x40;        // 0x40..0x4F, one per frame
 constexpr std::uint8_t kJointEfforts = 0x50;    // 0x50..0x5F, one per frame
+constexpr std::uint8_t kTipSetPoint = 0x60;     // 0x60..0x62, one per frame
+constexpr std::uint8_t kTipStatus = 0x63;       // 0x63..0x64, one per frame
+// Free: 0x04..0x0F, 0x36..0x3F, 0x65..0xFF.
 }  // namespace ge
 
 // Frames carried per multi-frame block at most (one group-extension block of 16).

@@ -14,8 +14,8 @@ namespace boomrt::can {
 struct RxConfig {
   E2EReceiverConfig control{2, 10000};      // joint positions, joint commands (1 kHz)
   E2EReceiverConfig telemetry{2, 50000};    // wheel loads, CG wrench, stability, joint efforts (100 Hz)
-  E2EReceiverConfig heartbeat{2, 300000};   // heartbeats, controller status (10 Hz)
-  E2EReceiverConfig operator_command{2, 300000};  // set points (10 Hz)
+  E2EReceiverConfig heartbeat{2, 300000};   // heartbeats, controller status, payload, tip status (10 Hz)
+  E2EReceiverConfig operator_command{2, 300000};  // set points, tip set points (10 Hz)
 };
 
 struct DispatchCounters {
@@ -56,6 +56,8 @@ class RxDispatcher {
     set_point_.configure(addressing, config.operator_command, now_us);
     efforts_.configure(addressing, config.telemetry, now_us);
     payload_.configure(addressing, config.heartbeat, now_us);  // 10 Hz, like the status
+    tip_set_point_.configure(addressing, config.operator_command, now_us);
+    tip_status_.configure(addressing, config.heartbeat, now_us);  // 10 Hz, like the status
   }
 
   DispatchResult dispatch(const Frame& f, std::uint64_t now_us) {
@@ -92,6 +94,8 @@ class RxDispatcher {
       case MessageKind::kSetPoint: return route(set_point_, f, now_us, r);
       case MessageKind::kJointEfforts: return route(efforts_, f, now_us, r);
       case MessageKind::kPayloadEstimate: return route(payload_, f, now_us, r);
+      case MessageKind::kTipSetPoint: return route(tip_set_point_, f, now_us, r);
+      case MessageKind::kTipStatus: return route(tip_status_, f, now_us, r);
       case MessageKind::kNone: break;
     }
     if (id.source_address == addressing_.ecu_source_address ||
@@ -116,6 +120,8 @@ class RxDispatcher {
   MessageSlot<typename Set::SetPoint>& set_point() { return set_point_; }
   MessageSlot<typename Set::Efforts>& joint_efforts() { return efforts_; }
   MessageSlot<typename Set::Payload>& payload_estimate() { return payload_; }
+  MessageSlot<typename Set::TipSetPoint>& tip_set_point() { return tip_set_point_; }
+  MessageSlot<typename Set::TipStatus>& tip_status() { return tip_status_; }
   const MessageSlot<typename Set::EcuHeartbeat>& ecu_heartbeat() const { return ecu_heartbeat_; }
   const MessageSlot<typename Set::BoomHeartbeat>& boom_heartbeat() const { return boom_heartbeat_; }
   const MessageSlot<typename Set::Status>& controller_status() const { return status_; }
@@ -128,6 +134,8 @@ class RxDispatcher {
   const MessageSlot<typename Set::SetPoint>& set_point() const { return set_point_; }
   const MessageSlot<typename Set::Efforts>& joint_efforts() const { return efforts_; }
   const MessageSlot<typename Set::Payload>& payload_estimate() const { return payload_; }
+  const MessageSlot<typename Set::TipSetPoint>& tip_set_point() const { return tip_set_point_; }
+  const MessageSlot<typename Set::TipStatus>& tip_status() const { return tip_status_; }
 
   const DispatchCounters& counters() const { return counters_; }
   const CodecCounters& codec_counters() const { return codec_; }
@@ -164,6 +172,8 @@ class RxDispatcher {
   MessageSlot<typename Set::SetPoint> set_point_{};
   MessageSlot<typename Set::Efforts> efforts_{};
   MessageSlot<typename Set::Payload> payload_{};
+  MessageSlot<typename Set::TipSetPoint> tip_set_point_{};
+  MessageSlot<typename Set::TipStatus> tip_status_{};
 };
 
 // The shipped booms' dispatchers; src/can defines them (EXTERN empty).

@@ -40,7 +40,9 @@ namespace boomrt::can {
   BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, CgWrenchMessage<S>)                    \
   BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, StabilityMessage<S>)                   \
   BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, EnvelopeStatusMessage<S>)              \
-  BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, PayloadEstimateMessage<S>)
+  BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, PayloadEstimateMessage<S>)           \
+  BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, TipSetPointMessage<S>)               \
+  BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, TipStatusMessage<S>)
 
 #define BOOMRT_SHIPPED_CAN_MESSAGES(EXTERN)                                        \
   BOOMRT_CAN_MESSAGE_INSTANTIATIONS(EXTERN, ControllerStatusMessage)               \

@@ -110,6 +110,27 @@ S get_physical(const Payload& d, const SignalSpec& s, bool& out_of_range) {
   return static_cast<S>(v);
 }
 
+// An enum carried in an unsigned field whose defined values are 0 .. spec.max.
+// put_enum writes a defined value and returns false (payload untouched) for any
+// other; get_enum returns the value read, or `substitute` with out_of_range set.
+template <typename E>
+constexpr bool put_enum(Payload& d, const SignalSpec& s, E value) {
+  const auto raw = static_cast<std::uint64_t>(value);
+  if (static_cast<double>(raw) > s.max) return false;
+  put_bits(d, s.start_bit, s.length, raw);
+  return true;
+}
+
+template <typename E>
+constexpr E get_enum(const Payload& d, const SignalSpec& s, E substitute, bool& out_of_range) {
+  const std::uint64_t raw = get_bits(d, s.start_bit, s.length);
+  if (static_cast<double>(raw) > s.max) {
+    out_of_range = true;
+    return substitute;
+  }
+  return static_cast<E>(raw);
+}
+
 // Worst of two encode results: refusals beat saturation beats ok.
 constexpr EncodeStatus worst(EncodeStatus a, EncodeStatus b) {
   return static_cast<std::uint8_t>(a) >= static_cast<std::uint8_t>(b) ? a : b;

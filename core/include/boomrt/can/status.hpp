@@ -12,6 +12,8 @@ enum class EncodeStatus : std::uint8_t {
   kRefusedNaN,      // a value was NaN: nothing written
   kBadCounter,      // alive counter > 14: nothing written
   kBadFrameIndex,   // frame index beyond the message's frame count: nothing written
+  kRefusedValue,    // an enum value the message does not define, where no value is a
+                    // safe stand-in (an operator's request): nothing written
 };
 
 enum class DecodeStatus : std::uint8_t {
@@ -31,6 +33,7 @@ struct CodecCounters {
   std::uint32_t encode_refused_nan = 0;
   std::uint32_t encode_bad_counter = 0;
   std::uint32_t encode_bad_frame_index = 0;
+  std::uint32_t encode_refused_value = 0;
   std::uint32_t decoded = 0;
   std::uint32_t decode_wrong_id = 0;
   std::uint32_t decode_bad_dlc = 0;
@@ -47,6 +50,7 @@ constexpr void count(CodecCounters& c, EncodeStatus s) {
     case EncodeStatus::kRefusedNaN: ++c.encode_refused_nan; break;
     case EncodeStatus::kBadCounter: ++c.encode_bad_counter; break;
     case EncodeStatus::kBadFrameIndex: ++c.encode_bad_frame_index; break;
+    case EncodeStatus::kRefusedValue: ++c.encode_refused_value; break;
   }
 }
 
@@ -68,6 +72,7 @@ constexpr const char* to_string(EncodeStatus s) {
     case EncodeStatus::kRefusedNaN: return "refused-nan";
     case EncodeStatus::kBadCounter: return "bad-counter";
     case EncodeStatus::kBadFrameIndex: return "bad-frame-index";
+    case EncodeStatus::kRefusedValue: return "refused-value";
   }
   return "?";
 }

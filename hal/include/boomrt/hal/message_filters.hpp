@@ -40,7 +40,9 @@ bool add_filters_for_sender(CanFilterList& list, const can::CanAddressing& a, ca
          detail::add_message<typename Set::Envelope>(list, a, from) &&
          detail::add_message<typename Set::SetPoint>(list, a, from) &&
          detail::add_message<typename Set::Efforts>(list, a, from) &&
-         detail::add_message<typename Set::Payload>(list, a, from);
+         detail::add_message<typename Set::Payload>(list, a, from) &&
+         detail::add_message<typename Set::TipSetPoint>(list, a, from) &&
+         detail::add_message<typename Set::TipStatus>(list, a, from);
 }
 
 // A standard SAE J1939 message, not one of boomrt's own: its PGN from one source
