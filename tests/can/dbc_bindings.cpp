@@ -1,6 +1,7 @@
 #include "dbc_bindings.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace boomrt::test {
 
@@ -20,6 +21,28 @@ const char kAxes[3] = {'X', 'Y', 'Z'};
 template <class Get, class Set>
 SignalBinding bind(Get get, Set set) {
   return SignalBinding{set, get};
+}
+
+// A field of a value struct held in AllValues, bound as is (a double), as an enum or
+// as an integer (the DBC gives raw numbers), or as a flag.
+template <class V, class F>
+SignalBinding field(V AllValues::*value, F V::*f) {
+  return bind([value, f](const AllValues& v) {
+                if constexpr (std::is_enum_v<F>) {
+                  return double(static_cast<std::underlying_type_t<F>>((v.*value).*f));
+                } else {
+                  return double((v.*value).*f);
+                }
+              },
+              [value, f](AllValues& v, double x) {
+                if constexpr (std::is_same_v<F, bool>) {
+                  (v.*value).*f = x > 0.5;
+                } else if constexpr (std::is_floating_point_v<F>) {
+                  (v.*value).*f = static_cast<F>(x);
+                } else {
+                  (v.*value).*f = static_cast<F>(std::lround(x));
+                }
+              });
 }
 
 template <class M, class Member>
@@ -177,6 +200,42 @@ std::map<std::string, MessageBinding> make_dbc_bindings() {
     }
     out["SetPoint" + std::to_string(k)] = sp;
   }
+
+  using TipSp = TipSetPointMessage<double>;
+  using TipSt = TipStatusMessage<double>;
+  const auto tsp = &AllValues::tip_set_point;
+  const auto tst = &AllValues::tip_status;
+  MessageBinding tsp0 = message<TipSp>(tsp, 0);
+  tsp0.signals["TipMode"] = field(tsp, &TipSetPoint<double>::mode);
+  tsp0.signals["TipMoveTime"] = field(tsp, &TipSetPoint<double>::move_time_s);
+  tsp0.signals["TipSequence"] = field(tsp, &TipSetPoint<double>::sequence);
+  out["TipSetPoint0"] = tsp0;
+  for (unsigned k = 1; k < TipSp::kSpec.frames; ++k) {
+    MessageBinding t = message<TipSp>(tsp, k);
+    for (unsigned slot = 0; slot < 2; ++slot) {
+      const unsigned i = 2 * (k - 1) + slot;
+      if (i >= 3) break;
+      t.signals[std::string("Tip") + kAxes[i]] =
+          bind([i](const AllValues& v) { return v.tip_set_point.tip_truck_m[i]; },
+               [i](AllValues& v, double x) { v.tip_set_point.tip_truck_m[i] = x; });
+    }
+    out["TipSetPoint" + std::to_string(k)] = t;
+  }
+  MessageBinding ts0 = message<TipSt>(tst, 0);
+  ts0.signals["TipState"] = field(tst, &TipStatus<double>::state);
+  ts0.signals["TipPathMeetsWarning"] = field(tst, &TipStatus<double>::path_meets_warning);
+  ts0.signals["TipStatusSequence"] = field(tst, &TipStatus<double>::sequence);
+  ts0.signals["TipRefusal"] = field(tst, &TipStatus<double>::refusal);
+  ts0.signals["TipSegmentsLeft"] = field(tst, &TipStatus<double>::segments_left);
+  ts0.signals["TipStatusMode"] = field(tst, &TipStatus<double>::mode);
+  ts0.signals["TipPath"] = field(tst, &TipStatus<double>::path);
+  ts0.signals["TipMinLoadRatio"] = field(tst, &TipStatus<double>::min_load_ratio);
+  out["TipStatus0"] = ts0;
+  MessageBinding ts1 = message<TipSt>(tst, 1);
+  ts1.signals["TipNaiveMinLoadRatio"] = field(tst, &TipStatus<double>::naive_min_load_ratio);
+  ts1.signals["TipCopMargin"] = field(tst, &TipStatus<double>::cop_margin_m);
+  ts1.signals["TipPathMinMargin"] = field(tst, &TipStatus<double>::path_min_margin_m);
+  out["TipStatus1"] = ts1;
 
   MessageBinding eh = message<EcuHeartbeatMessage>(&AllValues::ecu_heartbeat, 0);
   add_heartbeat(eh, &AllValues::ecu_heartbeat);

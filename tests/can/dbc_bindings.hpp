@@ -23,6 +23,8 @@ struct AllValues {
   can::SetPoint<double, 5> set_point;
   can::JointEfforts<double, 5> efforts;
   can::PayloadEstimate<double> payload;
+  can::TipSetPoint<double> tip_set_point;
+  can::TipStatus<double> tip_status;
 };
 
 struct SignalBinding {

@@ -28,7 +28,7 @@ const dbc::Database& database() {
     std::string error;
     const bool ok = dbc::parse_file(std::string(BOOMRT_SOURCE_DIR) + "/config/boomrt.dbc", db, error);
     EXPECT_TRUE(ok) << error;
-    EXPECT_EQ(db.messages.size(), 22U) << "N = 5: 3 + 3 + 3 joint frames, 4 set-point frames, 9 others";
+    EXPECT_EQ(db.messages.size(), 27U) << "N = 5: 3 + 3 + 3 joint frames, 4 set-point frames, 3 + 2 tip frames, 9 others";
     loaded = true;
   }
   return db;
@@ -59,7 +59,7 @@ std::int64_t random_raw(const dbc::Signal& s, std::mt19937_64& rng) {
 TEST(DbcCodec, DbcDescribesExactlyTheCppMessageSet) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   ASSERT_EQ(db.messages.size(), bindings.size());
   std::set<std::uint32_t> ids;
   for (const auto& m : db.messages) {
@@ -142,7 +142,7 @@ TEST(DbcCodec, DbcDescribesExactlyTheCppMessageSet) {
 TEST(DbcCodec, EncoderPutsEverySignalWhereTheDbcSays) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   std::mt19937_64 rng(0xB00D1ULL);
   std::uniform_int_distribution<int> counter_dist(0, 14);
   for (const auto& m : db.messages) {
@@ -191,7 +191,7 @@ TEST(DbcCodec, EncoderPutsEverySignalWhereTheDbcSays) {
 TEST(DbcCodec, DecoderReadsEverySignalWhereTheDbcSays) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   std::mt19937_64 rng(0xDEC0DEULL);
   std::uniform_int_distribution<int> counter_dist(0, 14);
   for (const auto& m : db.messages) {
@@ -229,7 +229,7 @@ TEST(DbcCodec, DecoderReadsEverySignalWhereTheDbcSays) {
 TEST(DbcCodec, OutOfRangeValuesSaturateAtTheDbcLimitsAndAreReported) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   for (const auto& m : db.messages) {
     const auto& b = bindings.at(m.name);
     for (const auto& s : m.signals) {
@@ -263,7 +263,7 @@ TEST(DbcCodec, OutOfRangeValuesSaturateAtTheDbcLimitsAndAreReported) {
 TEST(DbcCodec, RawValuesBeyondTheDbcRangeDecodeClampedAndReported) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   int checked = 0;
   for (const auto& m : db.messages) {
     const auto& b = bindings.at(m.name);
@@ -304,7 +304,7 @@ TEST(DbcCodec, RawValuesBeyondTheDbcRangeDecodeClampedAndReported) {
 TEST(DbcCodec, EverySingleBitErrorIsCaughtByTheCrc) {
   const auto& db = database();
   const auto bindings = test::make_dbc_bindings();
-  ASSERT_EQ(db.messages.size(), 22U);
+  ASSERT_EQ(db.messages.size(), 27U);
   for (const auto& m : db.messages) {
     SCOPED_TRACE(m.name);
     const auto& b = bindings.at(m.name);
