@@ -47,7 +47,7 @@ hal::CanFilterList ecu_filters(const can::CanAddressing& a, const ecu::TiltSenso
   c.tilt_sensor = tilt.present;
   c.tilt_source_address = tilt.receiver.source_address;
   hal::CanFilterList list;
-  static_cast<void>(hal::ecu_receive_filters<double, SyntheticTick::kJoints>(c, list));  // 12 of 32 entries
+  static_cast<void>(hal::ecu_receive_filters<double, SyntheticTick::kJoints>(c, list));  // 15 of 32 entries
   return list;
 }
 }  // namespace

@@ -16,6 +16,8 @@ boomrt_add_gtest(test_can_dispatcher
   SOURCES test_dispatcher.cpp)
 boomrt_add_gtest(test_can_ssi2
   SOURCES test_ssi2.cpp)
+boomrt_add_gtest(test_can_tip
+  SOURCES test_tip_messages.cpp)
 
 # Cross-check with a third-party DBC decoder: frames from the C++ encoder decoded by
 # canmatrix (Debian python3-canmatrix, scripts/deps/can.txt), run by Debian's own

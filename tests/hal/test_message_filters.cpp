@@ -55,19 +55,41 @@ TEST(MessageFilters, SensorSideSeesEveryEcuMessage) {
   CanFilterList boom;
   ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(boom, CanAddressing{}, Sender::kEcu)));
   // EcuHeartbeat, ControllerStatus, JointCommands (3), WheelLoads, CgWrench (2), Stability,
-  // EnvelopeStatus, PayloadEstimate.
-  EXPECT_EQ(boom.size(), 11U);
+  // EnvelopeStatus, PayloadEstimate, TipStatus (2).
+  EXPECT_EQ(boom.size(), 13U);
+}
+
+// The operator console's side (the same list the boom node and telemetry install):
+// the ECU's TipStatus passes, the console's own TipSetPoint does not.
+TEST(MessageFilters, OperatorSideSeesTheTipStatusAndNotItsOwnTipSetPoint) {
+  CanFilterList console;
+  ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(console, CanAddressing{}, Sender::kEcu)));
+  Set::TipStatus::Value ts{};
+  ts.state = boomrt::can::TipState::kMoving;
+  std::array<Frame, Set::TipStatus::kSpec.frames> status{};
+  ASSERT_EQ(boomrt::can::encode_all<Set::TipStatus>(ts, 0, CanAddressing{}, status), boomrt::can::EncodeStatus::kOk);
+  for (const Frame& f : status) EXPECT_EQ(classify(console, f), RxClass::kAccept) << std::hex << f.id;
+  std::array<Frame, Set::TipSetPoint::kSpec.frames> request{};
+  ASSERT_EQ(boomrt::can::encode_all<Set::TipSetPoint>(Set::TipSetPoint::Value{}, 0, CanAddressing{}, request),
+            boomrt::can::EncodeStatus::kOk);
+  for (const Frame& f : request) EXPECT_EQ(classify(console, f), RxClass::kForeign) << std::hex << f.id;
 }
 
 TEST(MessageFilters, EcuSeesTheOperatorsSetPoints) {
   CanFilterList ecu;
   ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, CanAddressing{}, Sender::kOperator)));
-  EXPECT_EQ(ecu.size(), 4U);  // SetPoint: a header frame and three joint frames
+  EXPECT_EQ(ecu.size(), 7U);  // SetPoint: a header frame and three joint frames; TipSetPoint: 3
   Set::SetPoint::Value sp{};
   sp.sequence = 7;
   std::array<boomrt::can::Frame, Set::SetPoint::kSpec.frames> frames{};
   ASSERT_EQ(boomrt::can::encode_all<Set::SetPoint>(sp, 0, CanAddressing{}, frames), boomrt::can::EncodeStatus::kOk);
   for (const auto& f : frames) EXPECT_EQ(classify(ecu, f), RxClass::kAccept);
+  Set::TipSetPoint::Value tip{};
+  tip.tip_truck_m = {-2.5, 3.0, 7.25};
+  std::array<boomrt::can::Frame, Set::TipSetPoint::kSpec.frames> tip_frames{};
+  ASSERT_EQ(boomrt::can::encode_all<Set::TipSetPoint>(tip, 0, CanAddressing{}, tip_frames),
+            boomrt::can::EncodeStatus::kOk);
+  for (const auto& f : tip_frames) EXPECT_EQ(classify(ecu, f), RxClass::kAccept);
 }
 
 TEST(MessageFilters, ReportsWhenTheListIsFull) {
@@ -112,13 +134,17 @@ TEST(EcuReceiveFilters, EveryMessageTheEcuReceivesPassesAtItsExactLengthAndNoOth
   CanFilterList l;
   l.add_exact(0x123, false, 8);  // a stale entry: the function starts from an empty list
   ASSERT_TRUE((boomrt::hal::ecu_receive_filters<double, 5>(c, l)));
-  // BoomHeartbeat 1 + JointPositions 3 + JointEfforts 3 (boom) + SetPoint 4 (operator).
-  EXPECT_EQ(l.size(), 11U);
+  // BoomHeartbeat 1 + JointPositions 3 + JointEfforts 3 (boom) + SetPoint 4 + TipSetPoint 3
+  // (operator).
+  EXPECT_EQ(l.size(), 14U);
   const CanAddressing& a = c.addressing;
   expect_message<Set::BoomHeartbeat>(l, a, true);
   expect_message<Set::Positions>(l, a, true);
   expect_message<Set::Efforts>(l, a, true);
   expect_message<Set::SetPoint>(l, a, true);
+  expect_message<Set::TipSetPoint>(l, a, true);
+  expect_message<Set::TipStatus>(l, a, false);
+  expect_message<Set::Payload>(l, a, false);
   expect_message<Set::EcuHeartbeat>(l, a, false);
   expect_message<Set::Status>(l, a, false);
   expect_message<Set::Commands>(l, a, false);
@@ -182,6 +208,6 @@ TEST(MessageFilters, TheTiltSensorsSsi2PassesAtAnyPriorityFromItsAddressOnly) {
   // With the boom's and the operator's messages the list stays well within its room.
   ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, CanAddressing{}, Sender::kBoomSensor)));
   ASSERT_TRUE((boomrt::hal::add_filters_for_sender<double, 5>(ecu, CanAddressing{}, Sender::kOperator)));
-  EXPECT_EQ(ecu.size(), 12U);
+  EXPECT_EQ(ecu.size(), 15U);
 }
 }  // namespace
