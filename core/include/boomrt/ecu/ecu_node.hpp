@@ -8,6 +8,8 @@
 //              SetPoint (operator, 10 Hz)     -> set point, move time; a sample with
 //                                                a new Sequence starts a move; a
 //                                                sample with ResetRequest asks for a reset
+//              TipSetPoint (operator, 10 Hz)  -> a tip move (tip_move.hpp); a new Sequence
+//                                                starts one, a new SetPoint supersedes it
 //              JointEfforts (boom, 100 Hz)    -> TickInput effort_measured / efforts_fresh
 //                                                (the payload estimator)
 //              SSI2 (chassis tilt sensor,     -> TickInput chassis attitude and its
@@ -17,6 +19,7 @@
 //              EnvelopeStatus                   100 Hz
 //              EcuHeartbeat, ControllerStatus   10 Hz and on every change of state
 //              PayloadEstimate                  10 Hz
+//              TipStatus                        10 Hz and on every change of the tip move's state
 // Telemetry rates run on absolute time (now_us): a due message goes out on the first
 // tick at or after its time, the next is due one period later (no burst after a gap).
 // Every change of state also goes into a fixed-size TransitionLog (time, tick, from,
@@ -118,6 +121,12 @@ static_assert(static_cast<int>(can::PayloadSourceCode::kConfigured) == static_ca
               "PayloadSourceCode mirrors control::PayloadSource");
 static_assert(static_cast<int>(can::TipEdge::kNone) == static_cast<int>(truck::Edge::kNone),
               "TipEdge mirrors truck::Edge");
+static_assert(static_cast<int>(can::TipMode::kRebalance) == static_cast<int>(TipMoveMode::kRebalance) &&
+                  static_cast<int>(can::TipState::kRefused) == static_cast<int>(TipMoveState::kRefused) &&
+                  static_cast<int>(can::TipRefusal::kOverload) == static_cast<int>(TipMoveRefusal::kOverload) &&
+                  static_cast<int>(can::TipRefusal::kSuperseded) == static_cast<int>(TipMoveRefusal::kSuperseded) &&
+                  static_cast<int>(can::TipPath::kAlongFamily) == static_cast<int>(TipMovePath::kAlongFamily),
+              "the tip wire enums mirror the tip move's (docs/can.md lists them)");
 
 // ControllerStatus.FaultCode: low byte the fault cause (control::FaultCause, 0 none),
 // high byte the envelope's reason (control::EnvelopeReason, 0 clear).
@@ -134,7 +143,8 @@ class EcuNode {
   static constexpr std::size_t kMaxTxFrames = Set::Commands::kSpec.frames + Set::Wheels::kSpec.frames +
                                               Set::Wrench::kSpec.frames + Set::Stability::kSpec.frames +
                                               Set::Envelope::kSpec.frames + Set::EcuHeartbeat::kSpec.frames +
-                                              Set::Status::kSpec.frames + Set::Payload::kSpec.frames;
+                                              Set::Status::kSpec.frames + Set::Payload::kSpec.frames +
+                                              Set::TipStatus::kSpec.frames;
 
   struct TxFrames {
     std::array<can::Frame, kMaxTxFrames> frames{};
@@ -167,6 +177,9 @@ class EcuNode {
     have_set_point_ = false;
     last_sequence_ = 0;
     set_point_refused_ = false;
+    have_tip_set_point_ = false;
+    last_tip_sequence_ = 0;
+    last_tip_state_ = tip_move_.report().state;
     return e;
   }
 
@@ -241,6 +254,17 @@ class EcuNode {
       tip_move_.supersede();  // the operator's joint set point takes over
       tip_waypoint_pending_ = false;
     }
+    // Tip set point: a new Sequence (or the first sample) starts a tip move; a joint
+    // set point of the same tick takes over from it (below).
+    const bool tip_fresh = dispatcher_.tip_set_point().poll(now_us) == can::E2EStatus::kOk;
+    const can::TipSetPoint<S>& tsp = dispatcher_.tip_set_point().value();
+    if (tip_fresh && (!have_tip_set_point_ || tsp.sequence != last_tip_sequence_)) {
+      have_tip_set_point_ = true;
+      last_tip_sequence_ = tsp.sequence;
+      request_tip(static_cast<TipMoveMode>(tsp.mode),
+                  Vec3<S>(tsp.tip_truck_m[0], tsp.tip_truck_m[1], tsp.tip_truck_m[2]), tsp.move_time_s);
+      if (new_set_point) tip_move_.supersede();
+    }
     // A tip move's next waypoint, decided last tick, goes in as a set point.
     const bool waypoint = tip_waypoint_pending_;
     if (waypoint) {
@@ -313,6 +337,11 @@ class EcuNode {
     counters_.tip_units_deferred += static_cast<std::uint32_t>(working && !t.may_work);
     tip_waypoint_pending_ = tip_move_.step(t, tip_waypoint_, tip_waypoint_time_s_);
     paths_ |= tip_move_.counters().units != units_before ? tick_path::kTipWork : TickPaths{0};
+    // Its status at 10 Hz and on every change of its state (a refusal or the arrival
+    // reaches the operator at once); after the tip step, so it tells this tick's state.
+    const bool tip_changed = tip_move_.report().state != last_tip_state_;
+    last_tip_state_ = tip_move_.report().state;
+    if (status_due || tip_changed) send_tip_status(tx);
   }
 
   // The paths the last step() took (tick_path.hpp): the executive's and the telemetry's.
@@ -412,6 +441,23 @@ class EcuNode {
     send(payload_tx_, p, tx);
   }
 
+  void send_tip_status(TxFrames& tx) {
+    const TipMoveReport<S, N>& r = tip_move_.report();
+    can::TipStatus<S> ts;
+    ts.sequence = last_tip_sequence_;
+    ts.mode = static_cast<can::TipMode>(r.mode);
+    ts.state = static_cast<can::TipState>(r.state);
+    ts.refusal = static_cast<can::TipRefusal>(r.refusal);
+    ts.path = static_cast<can::TipPath>(r.path);
+    ts.path_meets_warning = r.path_meets_warning;
+    ts.segments_left = static_cast<std::uint8_t>(r.segments_left > 15 ? 15 : r.segments_left);
+    ts.min_load_ratio = r.min_load_ratio;
+    ts.naive_min_load_ratio = r.naive_min_load_ratio;
+    ts.cop_margin_m = wire_margin(r.cop_margin_m);
+    ts.path_min_margin_m = wire_margin(r.path_min_margin_m);
+    send(tip_status_tx_, ts, tx);
+  }
+
   void send_status(std::uint64_t now_us, TxFrames& tx) {
     can::Heartbeat hb;
     hb.state = node_state(out_.fault.state);
@@ -442,6 +488,7 @@ class EcuNode {
   can::MessageTx<typename Set::EcuHeartbeat> heartbeat_tx_{};
   can::MessageTx<typename Set::Status> status_tx_{};
   can::MessageTx<typename Set::Payload> payload_tx_{};
+  can::MessageTx<typename Set::TipStatus> tip_status_tx_{};
   std::uint64_t start_us_ = 0;
   std::uint64_t next_telemetry_us_ = 0;
   std::uint64_t next_status_us_ = 0;
@@ -456,6 +503,9 @@ class EcuNode {
   VecN<S, N> tip_waypoint_ = VecN<S, N>::Zero();
   S tip_waypoint_time_s_ = S(0);
   bool tip_waypoint_pending_ = false;
+  bool have_tip_set_point_ = false;
+  std::uint8_t last_tip_sequence_ = 0;
+  TipMoveState last_tip_state_ = TipMoveState::kIdle;
   Transitions transitions_{};
 };
 
