@@ -460,6 +460,9 @@ TEST(Executive, HundredThousandTicksAllocateNothing) {
 // its valves from the measured efforts (the static load the holding valves carry),
 // then believes the estimate. Efforts at 100 Hz: in kEffort what the actuators
 // applied, held what the locked joints carry (the truth model's gravity torques).
+// The plant's base does not move, so the executive is told it stands rigid
+// (compensate_truck_lean false): weighing along a lean its ride model estimates,
+// which this base does not have, would come out 3 % low with a level platform.
 struct PayloadRig : Rig {
   Model<double, 5> truth;
 
@@ -473,6 +476,7 @@ struct PayloadRig : Rig {
     ecfg.payload_estimator.effort_sigma.setConstant(700.0);
     ecfg.payload_estimator.forgetting = std::exp(-0.01 / 2.0);
     ecfg.payload_estimator.min_effective_updates = 30;
+    ecfg.compensate_truck_lean = false;
     EXPECT_EQ(exec.configure(boom, truck, ecfg), ecu::ExecutiveConfigError::kOk);
     plant.model = &truth;
   }
@@ -490,9 +494,13 @@ struct PayloadRig : Rig {
   }
 };
 
-TEST(Executive, WeighsTheBoomOnItsValvesBeforeItMovesThenCompensatesTheTrueLoad) {
-  const VecN<double, 5> start = pose(0.0, 0.6, 0.2, 0.6, -1.3264502315156903);  // the bucket on its lower stop
-  const VecN<double, 5> target = pose(0.5, 0.6, 0.2, 0.6, -1.3264502315156903);
+// With the bucket on its lower stop and with the platform level (bucket off its stop).
+class WeighsOnValves : public ::testing::TestWithParam<double> {};
+
+TEST_P(WeighsOnValves, BeforeItMovesThenCompensatesTheTrueLoad) {
+  const double bucket = GetParam();
+  const VecN<double, 5> start = pose(0.0, 0.6, 0.2, 0.6, bucket);
+  const VecN<double, 5> target = pose(0.5, 0.6, 0.2, 0.6, bucket);
   double sag_on = 0;
   double sag_off = 0;
   for (const bool estimate : {true, false}) {
@@ -517,6 +525,7 @@ TEST(Executive, WeighsTheBoomOnItsValvesBeforeItMovesThenCompensatesTheTrueLoad)
       EXPECT_LT(held_ticks, 1000) << "weighed within a second";
       EXPECT_EQ(rig.out.payload.source, control::PayloadSource::kEstimate);
       EXPECT_NEAR(rig.out.payload.payload.mass_kg, 185.0, 3.7);
+      RecordProperty("weighed_kg", std::to_string(rig.out.payload.payload.mass_kg));
       EXPECT_FALSE(rig.out.payload.overload) << "185 kg is 1.16x rated: under 1.2x";
     } else {
       EXPECT_EQ(held_ticks, 0);
@@ -532,6 +541,15 @@ TEST(Executive, WeighsTheBoomOnItsValvesBeforeItMovesThenCompensatesTheTrueLoad)
   EXPECT_GT(sag_off, 0.005);
   EXPECT_LT(sag_on, 0.25 * sag_off);
 }
+
+// The bucket on its lower stop, the platform level (q_bucket = -(q_lower + q_upper)),
+// and between.
+std::string bucket_case_name(const ::testing::TestParamInfo<double>& info) {
+  static const char* const kNames[] = {"BucketOnItsStop", "PlatformLevel", "BucketBetween"};
+  return kNames[info.index];
+}
+INSTANTIATE_TEST_SUITE_P(Executive, WeighsOnValves, ::testing::Values(-1.3264502315156903, -0.8, -0.4),
+                         bucket_case_name);
 
 TEST(Executive, OverloadRefusesMarginReducingSetPointsAndLetsTheLoadIn) {
   PayloadRig rig(450.0, true);
@@ -549,8 +567,10 @@ TEST(Executive, OverloadRefusesMarginReducingSetPointsAndLetsTheLoadIn) {
   EXPECT_EQ(rig.out.counters.set_points_refused, refused + 1);
   EXPECT_EQ(rig.out.counters.overload_refused_set_points, 1U);
   const double margin_before = rig.out.margin;
-  for (int k = 0; k < 4000; ++k) rig.tick_with_efforts();
-  EXPECT_NEAR(rig.plant.q[1], 0.9, 0.01);
+  // 2.8x the rated load on the PD law's gains: the boom swings about the set point
+  // (0.04 rad, a period of about 4 s) before it settles.
+  for (int k = 0; k < 8000; ++k) rig.tick_with_efforts();
+  EXPECT_NEAR(rig.plant.q[1], 0.9, 0.01) << "believed " << rig.out.payload.payload.mass_kg << " kg";
   EXPECT_GT(rig.out.margin, margin_before);
 }
 

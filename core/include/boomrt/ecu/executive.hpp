@@ -344,7 +344,11 @@ class Executive {
     if (in.efforts_fresh) payload_filter_.sample();
     if (in.efforts_fresh && payload_filter_.ready()) {
       BaseMotion<S> pbase;
-      pbase.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, chassis_roll(in), chassis_pitch(in), boom.mount_yaw_rad);
+      // Along the attitude gravity compensation takes: a rigid base (no lean
+      // modelled) weighs along the slope, as the boom on it is loaded.
+      const bool lean = config_.compensate_truck_lean | in.attitude_measured;
+      pbase.gravity_mps2 = gravity_in_frame0(boom.gravity_mps2, lean ? chassis_roll(in) : in.slope_roll_rad,
+                                             lean ? chassis_pitch(in) : in.slope_pitch_rad, boom.mount_yaw_rad);
       payload_estimator_.update(boom, data_, payload_filter_.q(), payload_filter_.qd(), payload_filter_.qdd(),
                                 in.effort_measured, pbase);
       paths |= tick_path::kPayloadUpdate;
