@@ -142,6 +142,7 @@ class BoomCanNode {
   can::MessageSlot<typename Set::Stability> stability_{};
   can::MessageSlot<typename Set::Envelope> envelope_{};
   can::MessageSlot<typename Set::Payload> payload_{};
+  can::MessageSlot<typename Set::TipStatus> tip_status_{};
   can::CodecCounters rx_codec_{};
   EcuTelemetry telemetry_{};
 };

@@ -36,6 +36,7 @@ void BoomCanNode<N>::configure(const can::CanAddressing& a, std::uint64_t comman
   stability_.configure(a, rx.telemetry, now_us);
   envelope_.configure(a, rx.telemetry, now_us);
   payload_.configure(a, rx.heartbeat, now_us);
+  tip_status_.configure(a, rx.heartbeat, now_us);
   telemetry_ = EcuTelemetry{};
 }
 
@@ -224,6 +225,7 @@ void BoomCanNode<N>::receive(const can::Frame& f, std::uint64_t now_us) {
     case can::MessageKind::kStability:
     case can::MessageKind::kEnvelopeStatus:
     case can::MessageKind::kPayloadEstimate:
+    case can::MessageKind::kTipStatus:
       if (!from_ecu) {
         ++counters_.foreign_source;
         return;
@@ -257,6 +259,9 @@ void BoomCanNode<N>::receive(const can::Frame& f, std::uint64_t now_us) {
       break;
     case can::MessageKind::kPayloadEstimate:
       receive_telemetry(payload_, telemetry_.payload_estimate, f, now_us);
+      break;
+    case can::MessageKind::kTipStatus:
+      receive_telemetry(tip_status_, telemetry_.tip_status, f, now_us);
       break;
     default:
       break;

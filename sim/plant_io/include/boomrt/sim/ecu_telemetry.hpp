@@ -22,6 +22,7 @@ struct EcuTelemetry {
   Received<can::StabilityMeasures<double>> stability;
   Received<can::EnvelopeStatus<double>> envelope_status;
   Received<can::PayloadEstimate<double>> payload_estimate;
+  Received<can::TipStatus<double>> tip_status;
 };
 
 }  // namespace boomrt::sim
