@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "boomrt/dynamics/tip_kinematics.hpp"
 #include "boomrt/hal/message_filters.hpp"
 #include "boomrt/machine_file/executive_config.hpp"
 #include "boomrt/machine_file/tilt_sensor_config.hpp"
@@ -254,6 +255,12 @@ sim::ChassisAttitude ClosedLoop<N>::true_attitude() const {
   return sim::chassis_attitude(s_.slope_roll_rad, s_.slope_pitch_rad, plant_.sample().truck);
 }
 
+template <int N>
+Vec3<double> ClosedLoop<N>::reached_tip_m() const {
+  const TipPose<double> pose = tip_pose(plant_model_, tip_data_, plant_.sample().q);
+  return plant_model_.mount_position_m + plant_model_.R_mount * pose.p0_m;
+}
+
 // The tilt sensor is a node of its own on the truck's bus (same wire, its own source
 // address); on a truck without one ([sensors.tilt] present = false) nothing is sent.
 template <int N>
@@ -270,11 +277,11 @@ void ClosedLoop<N>::operator_step(std::uint64_t now_us, PeriodObserver<N>& obser
   const double t_s = static_cast<double>(now_us - t0_us_) * 1e-6;
   const sim::EcuTelemetry& tel = boom_.telemetry();
   const bool running = tel.controller_status.has && tel.controller_status.value.mode == can::ControllerMode::kActive;
-  std::optional<Vec> started;
-  typename OperatorConsole<N>::Frames frames{};
-  const bool send = operator_.step(now_us, t_s, running, started, frames);
-  if (started) observer.on_set_point(t_s, *started);
-  if (send) send_all(*operator_bus_, frames.data(), frames.size());
+  typename OperatorConsole<N>::Output out;
+  const bool send = operator_.step(now_us, t_s, running, out);
+  if (out.started) observer.on_set_point(t_s, *out.started);
+  if (out.tip_started) observer.on_tip_request(t_s, *out.tip_started, operator_.tip_sequence());
+  if (send) send_all(*operator_bus_, out.frames.data(), out.count);
 }
 
 template <int N>

@@ -1,6 +1,26 @@
 #include "boomrt/sim/operator_console.hpp"
 
 namespace boomrt::cli {
+namespace {
+
+can::TipMode tip_mode(SetPointKind k) {
+  switch (k) {
+    case SetPointKind::kTipNearest: return can::TipMode::kNearest;
+    case SetPointKind::kRebalance: return can::TipMode::kRebalance;
+    default: return can::TipMode::kStable;
+  }
+}
+
+// One message's frames into out (true when they encoded).
+template <class Message>
+bool encode_into(const typename Message::Value& v, std::uint8_t& counter, const can::CanAddressing& a,
+                 std::array<can::Frame, Message::kSpec.frames>& frames) {
+  const bool ok = can::encode_all<Message>(v, counter, a, frames) == can::EncodeStatus::kOk;
+  counter = can::next_alive_counter(counter);
+  return ok;
+}
+
+}  // namespace
 
 template <int N>
 void OperatorConsole<N>::configure(const std::vector<ScenarioSetPoint>& set_points,
@@ -10,8 +30,30 @@ void OperatorConsole<N>::configure(const std::vector<ScenarioSetPoint>& set_poin
 }
 
 template <int N>
-bool OperatorConsole<N>::step(std::uint64_t now_us, double t_s, bool ecu_running, std::optional<Vec>& started,
-                              Frames& frames) {
+void OperatorConsole<N>::start(const ScenarioSetPoint& p, std::size_t index, Output& out) {
+  if (p.is_tip()) {
+    tip_.mode = tip_mode(p.kind);
+    for (std::size_t k = 0; k < 3; ++k) tip_.tip_truck_m[k] = p.tip_m[k];  // rebalance: ignored (zeros)
+    tip_.move_time_s = p.move_time_s;
+    ++tip_.sequence;
+    sending_ = Sending::kTipSetPoint;
+    out.tip_started = index;
+    return;
+  }
+  Vec target;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
+    set_point_.position_rad_or_m[i] = p.q[i];
+    target[static_cast<int>(i)] = p.q[i];
+  }
+  set_point_.move_time_s = p.move_time_s;
+  ++set_point_.sequence;
+  sending_ = Sending::kSetPoint;
+  out.started = target;
+}
+
+template <int N>
+bool OperatorConsole<N>::step(std::uint64_t now_us, double t_s, bool ecu_running, Output& out) {
+  out.count = 0;
   const std::vector<ScenarioSetPoint>& sps = *set_points_;
   while (next_ < sps.size() && sps[next_].time_s <= t_s + 1e-9) {
     pending_ = next_++;
@@ -19,26 +61,26 @@ bool OperatorConsole<N>::step(std::uint64_t now_us, double t_s, bool ecu_running
   }
   bool changed = false;
   if (have_pending_ && ecu_running) {
-    const ScenarioSetPoint& p = sps[pending_];
     have_pending_ = false;
-    Vec target;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(N); ++i) {
-      set_point_.position_rad_or_m[i] = p.q[i];
-      target[static_cast<int>(i)] = p.q[i];
-    }
-    set_point_.move_time_s = p.move_time_s;
-    ++set_point_.sequence;
-    sending_ = true;
+    start(sps[pending_], pending_, out);
     changed = true;
-    started = target;
   }
-  if (!sending_ || (!changed && now_us - last_sent_us_ < 100'000)) return false;
+  if (sending_ == Sending::kNothing || (!changed && now_us - last_sent_us_ < 100'000)) return false;
   last_sent_us_ = now_us;
-  const bool encoded = can::encode_all<typename can::MessageSet<double, N>::SetPoint>(set_point_, counter_, addressing_,
-                                                                                      frames) == can::EncodeStatus::kOk;
-  if (encoded) ++sent_;
-  counter_ = can::next_alive_counter(counter_);
-  return encoded;
+  if (sending_ == Sending::kSetPoint) {
+    std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
+    if (!encode_into<typename Set::SetPoint>(set_point_, counter_, addressing_, f)) return false;
+    ++sent_;
+    std::copy(f.begin(), f.end(), out.frames.begin());
+    out.count = f.size();
+    return true;
+  }
+  std::array<can::Frame, Set::TipSetPoint::kSpec.frames> f{};
+  if (!encode_into<typename Set::TipSetPoint>(tip_, tip_counter_, addressing_, f)) return false;
+  ++tip_sent_;
+  std::copy(f.begin(), f.end(), out.frames.begin());
+  out.count = f.size();
+  return true;
 }
 
 template class OperatorConsole<4>;

@@ -30,18 +30,30 @@ std::string unsettled_reason(const ClosedLoop<N>& loop) {
   return "";
 }
 
-}  // namespace
+// One line a tip or rebalance request: what the ECU said and where the plant's tip went.
+void print_tip_request(std::FILE* out, const TipRequestStats& r) {
+  const Vec3<double>& t = r.target_m;
+  std::fprintf(out, "  tip %-9s (%.3f, %.3f, %.3f) m at %.2f s: ", to_string(r.kind), t.x(), t.y(), t.z(), r.time_s);
+  if (!r.status) {
+    std::fprintf(out, "no TipStatus of it came back\n");
+    return;
+  }
+  const can::TipStatus<double>& st = *r.status;
+  std::fprintf(out, "%s", can::to_string(st.state));
+  if (st.state == can::TipState::kRefused) std::fprintf(out, " (%s)", can::to_string(st.refusal));
+  if (st.path != can::TipPath::kNone) std::fprintf(out, " by %s", can::to_string(st.path));
+  std::fprintf(out, ", tip %.1f mm off", (r.end_tip_m - t).norm() * 1e3);
+  if (r.kind == SetPointKind::kRebalance) std::fprintf(out, " (at most %.1f mm on the way)", r.max_deviation_m * 1e3);
+  std::fprintf(out, "\n    ECU: min wheel-load ratio %.3f, the nearest shape's %.3f; the truck's %.3f -> %.3f\n",
+               st.min_load_ratio, st.naive_min_load_ratio, r.start_min_load_ratio, r.end_min_load_ratio);
+}
 
 template <int N>
-void print_run_digest(std::FILE* out, const ClosedLoop<N>& loop, const RunStatistics<N>& stats) {
+void print_step_response(std::FILE* out, const ClosedLoop<N>& loop, const SettlingMeter<N>& meter) {
   using Vec = VecN<double, N>;
-  const Scenario& s = loop.scenario();
-  const SettlingMeter<N>& meter = stats.meter();
   const ecu::EcuNode<double, N>* ecu = loop.ecu();
   const auto& names = loop.machine().config.joint_names;
   const std::optional<double> ts = meter.settling_time_s();
-  std::fprintf(out, "\n%s (%s): %s\n", s.name.c_str(), ecu::to_string(loop.options().controller),
-               s.description.c_str());
   if (ts) {
     std::fprintf(out, "  settled (every joint within 0.5 deg / 5 mm of its set point) %.3f s after the set point\n", *ts);
   } else {
@@ -61,6 +73,19 @@ void print_run_digest(std::FILE* out, const ClosedLoop<N>& loop, const RunStatis
                  meter.target()[static_cast<int>(i)] * k, pri ? "m" : "deg", os[static_cast<int>(i)],
                  sse[static_cast<int>(i)] * k, pri ? "m" : "deg");
   }
+}
+
+}  // namespace
+
+template <int N>
+void print_run_digest(std::FILE* out, const ClosedLoop<N>& loop, const RunStatistics<N>& stats) {
+  const Scenario& s = loop.scenario();
+  const SettlingMeter<N>& meter = stats.meter();
+  std::fprintf(out, "\n%s (%s): %s\n", s.name.c_str(), ecu::to_string(loop.options().controller),
+               s.description.c_str());
+  // The joint set points' step response (not for a run of tip requests only), then the tip requests.
+  if (meter.has_set_point() || stats.tip_requests().empty()) print_step_response(out, loop, meter);
+  for (const TipRequestStats& r : stats.tip_requests()) print_tip_request(out, r);
   std::fprintf(out, "  stability: min CoP margin %.3f m, min wheel-load ratio %.3f%s%s\n", stats.min_cop_margin_m(),
                stats.min_load_ratio(), stats.any_lifted() ? ", a wheel LIFTED" : "", stats.tipped() ? ", TIP-OVER" : "");
   for (const FaultReaction& r : stats.reactions()) {

@@ -95,10 +95,19 @@ void RunRecorder<N>::add_columns(const LoadedMachine<N>& machine) {
   log_.add("pitch_true_rad");
   col_.attitude_est = log_.add("roll_est_rad");
   log_.add("pitch_est_rad");
+  // The bucket tip the plant's joints reach (truck axes), and the TipStatus the
+  // operator last received: state, refusal and path as their wire codes.
+  col_.tip = log_.add("tip_x_m");
+  log_.add("tip_y_m");
+  log_.add("tip_z_m");
+  col_.tip_state = log_.add("tip_state");      // -1 none yet, 0 idle .. 5 refused
+  col_.tip_refusal = log_.add("tip_refusal");  // 0 none .. 10 overload
+  col_.tip_path = log_.add("tip_path");        // 0 none .. 4 along-family
 }
 
 template <int N>
-void RunRecorder<N>::row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop) {
+void RunRecorder<N>::row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop,
+                         const Vec3<double>& tip_m) {
   const sim::PlantSample<N>& p = loop.sample();
   const ecu::EcuNode<double, N>* ecu = loop.ecu();
   log_.set(col_.t, t_s);
@@ -148,6 +157,11 @@ void RunRecorder<N>::row(double t_s, const sim::ActuatorCommand<N>& cmd, const C
   const bool estimated = ecu && loop.tilt_setup().present;
   log_.set(col_.attitude_est, estimated ? ecu->input().chassis_roll_rad : std::nan(""));
   log_.set(col_.attitude_est + 1, estimated ? ecu->input().chassis_pitch_rad : std::nan(""));
+  for (int k = 0; k < 3; ++k) log_.set(col_.tip + k, tip_m[k]);
+  const auto& ts = tel.tip_status;
+  log_.set(col_.tip_state, ts.has ? static_cast<double>(static_cast<int>(ts.value.state)) : -1);
+  log_.set(col_.tip_refusal, ts.has ? static_cast<double>(static_cast<int>(ts.value.refusal)) : 0);
+  log_.set(col_.tip_path, ts.has ? static_cast<double>(static_cast<int>(ts.value.path)) : 0);
   log_.write_row();
 }
 

@@ -19,10 +19,45 @@ RunStatistics<N>::RunStatistics(const Model<double, N>& boom, const Scenario& sc
 
 template <int N>
 void RunStatistics<N>::set_point(double t_s, const Vec& target, const Vec& q) {
+  close_tip_request();  // a joint set point takes over from a tip move
   meter_.set_point(t_s, target, q);
   path_from_ = q;
   path_to_ = target;
   have_path_ = true;
+}
+
+template <int N>
+void RunStatistics<N>::close_tip_request() {
+  if (!tip_requests_.empty()) tip_requests_.back().open = false;
+}
+
+template <int N>
+void RunStatistics<N>::tip_request(double t_s, std::size_t entry, const ScenarioSetPoint& p, std::uint8_t sequence,
+                                   const Vec3<double>& tip_m, double ratio) {
+  close_tip_request();
+  TipRequestStats r;
+  r.entry = entry;
+  r.kind = p.kind;
+  r.time_s = t_s;
+  r.sequence = sequence;
+  r.target_m = p.kind == SetPointKind::kRebalance ? tip_m : Vec3<double>(p.tip_m[0], p.tip_m[1], p.tip_m[2]);
+  r.start_tip_m = tip_m;
+  r.start_min_load_ratio = ratio;
+  r.end_tip_m = tip_m;
+  r.end_min_load_ratio = ratio;
+  tip_requests_.push_back(r);
+}
+
+// The open tip request: its TipStatus, where the tip is and how far it left the start.
+template <int N>
+void RunStatistics<N>::follow_tip(const sim::PlantSample<N>& p, const sim::EcuTelemetry& tel,
+                                  const Vec3<double>& tip_m) {
+  if (tip_requests_.empty() || !tip_requests_.back().open) return;
+  TipRequestStats& r = tip_requests_.back();
+  if (tel.tip_status.has && tel.tip_status.value.sequence == r.sequence) r.status = tel.tip_status.value;
+  r.end_tip_m = tip_m;
+  r.end_min_load_ratio = p.stability.min_load_ratio;
+  r.max_deviation_m = std::fmax(r.max_deviation_m, (tip_m - r.start_tip_m).norm());
 }
 
 template <int N>
@@ -37,8 +72,9 @@ void RunStatistics<N>::follow_path(const Vec& q, bool running) {
 
 template <int N>
 void RunStatistics<N>::observe(double t_s, const sim::ActuatorCommand<N>& cmd, const sim::PlantSample<N>& p,
-                               const sim::EcuTelemetry& tel, std::uint64_t t0_us) {
+                               const sim::EcuTelemetry& tel, std::uint64_t t0_us, const Vec3<double>& tip_m) {
   meter_.sample(t_s, p.q);
+  follow_tip(p, tel, tip_m);
   min_cop_margin_m_ = std::fmin(min_cop_margin_m_, p.stability.cop_margin_m);
   min_load_ratio_ = std::fmin(min_load_ratio_, p.stability.min_load_ratio);
   for (bool l : p.wheel_loads.lifted) any_lifted_ = any_lifted_ || l;

@@ -267,6 +267,46 @@ void write_fault_reactions(JsonWriter& j, const std::vector<FaultReaction>& reac
   j.end_array();
 }
 
+// The tip and rebalance requests (only when the scenario has them): each one's target,
+// what its last TipStatus said and where the plant's joints took the tip.
+template <int N>
+void write_tip_requests(JsonWriter& j, const ClosedLoop<N>& loop, const RunStatistics<N>& stats) {
+  if (stats.tip_requests().empty()) {
+    bool any = false;
+    for (const ScenarioSetPoint& p : loop.scenario().set_points) any = any || p.is_tip();
+    if (!any) return;
+  }
+  j.key("tip").begin_object();
+  j.key("tip_set_points_sent").value(static_cast<double>(loop.tip_set_points_sent()));
+  j.key("min_load_ratio").value(stats.min_load_ratio());
+  j.key("requests").begin_array();
+  for (const TipRequestStats& r : stats.tip_requests()) {
+    const bool rebalance = r.kind == SetPointKind::kRebalance;
+    j.begin_object();
+    j.key("entry").value(static_cast<int>(r.entry));
+    j.key("mode").value(to_string(r.kind));
+    j.key("time_s").value(r.time_s);
+    j.key("sequence").value(static_cast<int>(r.sequence));
+    j.key("target").numbers(r.target_m);
+    const std::optional<can::TipStatus<double>>& st = r.status;
+    j.key("state").value(st ? can::to_string(st->state) : "none");
+    j.key("refusal").value(st ? can::to_string(st->refusal) : "none");
+    j.key("path").value(st ? can::to_string(st->path) : "none");
+    write_optional(j, "min_load_ratio", st ? std::optional<double>(st->min_load_ratio) : std::nullopt);
+    write_optional(j, "naive_min_load_ratio", st ? std::optional<double>(st->naive_min_load_ratio) : std::nullopt);
+    write_optional(j, "cop_margin_m", st ? std::optional<double>(st->cop_margin_m) : std::nullopt);
+    write_optional(j, "path_min_margin_m", st ? std::optional<double>(st->path_min_margin_m) : std::nullopt);
+    j.key("reached_tip").numbers(r.end_tip_m);
+    j.key("tip_error_m").value((r.end_tip_m - r.target_m).norm());
+    write_optional(j, "max_tip_deviation_m", rebalance ? std::optional<double>(r.max_deviation_m) : std::nullopt);
+    j.key("start_min_load_ratio").value(r.start_min_load_ratio);
+    j.key("end_min_load_ratio").value(r.end_min_load_ratio);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
 // Where the other files are, and what became of them.
 void write_files(JsonWriter& j, const SimOptions& o, const RunEnd& end) {
   j.key("csv").value("run.csv");
@@ -297,6 +337,7 @@ bool run_summary_json(const ClosedLoop<N>& loop, const RunStatistics<N>& stats, 
   write_ecu_counters(j, loop);
   write_boom_node(j, loop);
   write_fault_reactions(j, stats.reactions());
+  write_tip_requests(j, loop, stats);
   write_files(j, loop.options(), end);
   j.end_object();
   if (!j.finish(out, error)) return false;

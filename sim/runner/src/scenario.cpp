@@ -46,6 +46,16 @@ std::string joint_list(const std::vector<double>& q) {
 
 }  // namespace
 
+const char* to_string(SetPointKind k) {
+  switch (k) {
+    case SetPointKind::kJoints: return "joints";
+    case SetPointKind::kTipStable: return "stable";
+    case SetPointKind::kTipNearest: return "nearest";
+    case SetPointKind::kRebalance: return "rebalance";
+  }
+  return "?";
+}
+
 const std::vector<std::string>& builtin_scenario_names() {
   static const std::vector<std::string> names = {"paper-sim1",        "paper-sim2",       "slew-to-side",
                                                  "tip-over-approach", "unknown-overload", "slope-5deg"};
@@ -152,13 +162,19 @@ bool check_scenario(const Scenario& s, const Model<double, N>& boom, std::string
   for (std::size_t k = 0; k < s.set_points.size(); ++k) {
     const ScenarioSetPoint& p = s.set_points[k];
     const std::string what = "set point " + std::to_string(k + 1);
-    if (!check_pose(p.q, what)) return false;
+    if (p.kind == SetPointKind::kJoints && !check_pose(p.q, what)) return false;
+    for (const double c : p.tip_m) {
+      if (!std::isfinite(c) || std::fabs(c) > kMaxTipCoordinate_m) {
+        error = "scenario '" + s.name + "': " + what + ": tip coordinates must be finite and within +-83.886 m";
+        return false;
+      }
+    }
     if (!(p.time_s >= last) || !std::isfinite(p.time_s)) {
       error = "scenario '" + s.name + "': " + what + ": times must be finite and in order";
       return false;
     }
-    if (!(p.move_time_s >= 0) || !std::isfinite(p.move_time_s)) {
-      error = "scenario '" + s.name + "': " + what + ": move_time must be finite and >= 0";
+    if (!(p.move_time_s >= 0) || !std::isfinite(p.move_time_s) || (p.is_tip() && p.move_time_s > kMaxTipMoveTime_s)) {
+      error = "scenario '" + s.name + "': " + what + ": move_time must be finite and >= 0 (a tip set point's <= 65.535 s)";
       return false;
     }
     last = p.time_s;

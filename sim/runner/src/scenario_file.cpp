@@ -12,7 +12,9 @@
 //   slope_pitch = 0.0               # plant's only; the ECU measures it (tilt sensor)
 //   [[setpoint]]                    # the operator's set points, in time order
 //   time = 0.5                      # [s] when it is sent
-//   q = [1.0, 0.26, 0.0, 0.0, 0.0]
+//   q = [1.0, 0.26, 0.0, 0.0, 0.0]   # one of: q (joints),
+//                                   # tip = [x, y, z] ([m], truck axes, with an optional
+//                                   # mode = "stable" | "nearest"), rebalance = true
 //   move_time = 0.0                 # optional [s]; 0 = as fast as the limits allow
 //   [[fault]]                       # optional faults to inject
 //   kind = "sensor-silence"         # see `boomrt sim --help`
@@ -128,6 +130,47 @@ bool read_sensors(TomlReader& r, const toml::table& root, int joints, ScenarioSe
   return true;
 }
 
+// What a [[setpoint]] asks for: exactly one of q (joints), tip (with an optional mode)
+// and rebalance = true.
+bool set_point_target(TomlReader& r, const toml::table& t, const std::string& path, int joints,
+                      ScenarioSetPoint& p) {
+  const int given = (t.get("q") != nullptr) + (t.get("tip") != nullptr) + (t.get("rebalance") != nullptr);
+  if (given == 0) {
+    return r.fail(config::toml_line(t), config::key_path(path, "q"),
+                  "missing key (a set point has one of q, tip and rebalance = true)");
+  }
+  if (given > 1) {
+    const char* key = t.get("q") != nullptr && t.get("tip") != nullptr ? "tip" : "rebalance";
+    return r.fail(t.get(key), config::key_path(path, key), "give one of q, tip and rebalance = true, not several");
+  }
+  if (t.get("mode") != nullptr && t.get("tip") == nullptr) {
+    return r.fail(t.get("mode"), config::key_path(path, "mode"), "goes with tip only");
+  }
+  if (t.get("q") != nullptr) return joint_vector(r, t, path, "q", joints, p.q);
+  if (const toml::node* n = t.get("rebalance")) {
+    if (n->as_boolean() == nullptr || !n->as_boolean()->get()) {
+      return r.fail(n, config::key_path(path, "rebalance"), "must be true (leave it out for q or tip)");
+    }
+    p.kind = SetPointKind::kRebalance;
+    return true;
+  }
+  std::size_t got = 0;
+  if (!r.numbers(t, config::toml_line(t), path, "tip", p.tip_m.data(), 3, got)) return false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (std::fabs(p.tip_m[i]) > kMaxTipCoordinate_m) {
+      return r.fail(t.get("tip"), config::key_path(path, "tip") + "[" + std::to_string(i) + "]",
+                    "must be within +-83.886 m (TipSetPoint's range)");
+    }
+  }
+  std::string mode = "stable";
+  if (!text(r, t, path, "mode", false, mode)) return false;
+  if (mode != "stable" && mode != "nearest") {
+    return r.fail(t.get("mode"), config::key_path(path, "mode"), "must be \"stable\" or \"nearest\"");
+  }
+  p.kind = mode == "stable" ? SetPointKind::kTipStable : SetPointKind::kTipNearest;
+  return true;
+}
+
 // [[key]] tables; nullptr when absent or (ok false) not an array of tables.
 const toml::array* table_array(TomlReader& r, const toml::table& t, const char* key, bool& ok) {
   ok = true;
@@ -216,8 +259,8 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
       const toml::table& t = *sps->get(k)->as_table();
       const std::string table_path = "setpoint[" + std::to_string(k) + "]";
       ScenarioSetPoint p;
-      if (!r.only_keys(t, table_path, {"time", "q", "move_time"}) ||
-          !number(r, t, table_path, "time", true, p.time_s) || !joint_vector(r, t, table_path, "q", joints, p.q) ||
+      if (!r.only_keys(t, table_path, {"time", "q", "tip", "mode", "rebalance", "move_time"}) ||
+          !number(r, t, table_path, "time", true, p.time_s) || !set_point_target(r, t, table_path, joints, p) ||
           !number(r, t, table_path, "move_time", false, p.move_time_s)) {
         return false;
       }
@@ -225,6 +268,9 @@ bool load_scenario_file(const std::string& path, int joints, Scenario& out, conf
         return r.fail(t.get("time"), table_path + ".time", "must be >= 0 and not before the previous set point");
       }
       if (p.move_time_s < 0) return r.fail(t.get("move_time"), table_path + ".move_time", "must be >= 0");
+      if (p.is_tip() && p.move_time_s > kMaxTipMoveTime_s) {
+        return r.fail(t.get("move_time"), table_path + ".move_time", "must be <= 65.535 s (TipSetPoint's range)");
+      }
       out.set_points.push_back(p);
     }
   }

@@ -20,9 +20,16 @@ void SimRun<N>::on_set_point(double t_s, const VecN<double, N>& target) {
 }
 
 template <int N>
+void SimRun<N>::on_tip_request(double t_s, std::size_t index, std::uint8_t sequence) {
+  stats_.tip_request(t_s, index, loop_.scenario().set_points[index], sequence, loop_.reached_tip_m(),
+                     loop_.sample().stability.min_load_ratio);
+}
+
+template <int N>
 void SimRun<N>::on_period(double t_s, const sim::ActuatorCommand<N>& cmd) {
-  recorder_.row(t_s, cmd, loop_);
-  stats_.observe(t_s, cmd, loop_.sample(), loop_.telemetry(), loop_.t0_us());
+  const Vec3<double> tip = loop_.reached_tip_m();
+  recorder_.row(t_s, cmd, loop_, tip);
+  stats_.observe(t_s, cmd, loop_.sample(), loop_.telemetry(), loop_.t0_us(), tip);
 }
 
 template <int N>

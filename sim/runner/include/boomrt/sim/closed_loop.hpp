@@ -55,6 +55,9 @@ class PeriodObserver {
   virtual ~PeriodObserver() = default;
   // The operator's set point `target` went out for the first time at t_s.
   virtual void on_set_point(double t_s, const VecN<double, N>& target) = 0;
+  // The scenario's tip or rebalance entry `index` went out for the first time at t_s,
+  // as the TipSetPoint of `sequence`.
+  virtual void on_tip_request(double t_s, std::size_t index, std::uint8_t sequence) = 0;
   // The state at t_s and the actuators' command for [t_s, t_s + dt], before the plant advances.
   virtual void on_period(double t_s, const sim::ActuatorCommand<N>& cmd) = 0;
 };
@@ -105,6 +108,10 @@ class ClosedLoop {
   std::uint64_t periods_run() const { return periods_; }
   std::uint64_t skipped_releases() const { return schedule_.skipped_releases(); }
   std::uint64_t set_points_sent() const { return operator_.set_points_sent(); }
+  std::uint64_t tip_set_points_sent() const { return operator_.tip_set_points_sent(); }
+  // The bucket tip the plant's joints put it at: forward kinematics, truck axes
+  // (mount_position_m + R_mount p0, as the tip moves and StableTipShape compute it).
+  Vec3<double> reached_tip_m() const;
 
  private:
   bool prepare_sensors(std::string& error);
@@ -129,6 +136,7 @@ class ClosedLoop {
   std::uint64_t periods_ = 0;
 
   Model<double, N> plant_model_{};  // the truth (scenario payload); the ECU gets m_.model
+  mutable Data<double, N> tip_data_{};  // reached_tip_m's kinematics
   sim::BoomTruckPlant<N> plant_{};
   sim::JointSensors<N> sensors_{};
   sim::EffortSensors<N> effort_sensors_{};

@@ -22,8 +22,9 @@ class RunRecorder {
   bool open(const ClosedLoop<N>& loop, std::string& error);
   // What the loop's bus is to show every frame to (nullptr without --candump).
   hal::BusMonitor* capture() { return capturing_ ? &candump_ : nullptr; }
-  // The row for t_s: the loop's state and the actuators' command for [t_s, t_s + dt].
-  void row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop);
+  // The row for t_s: the loop's state, the actuators' command for [t_s, t_s + dt] and
+  // the bucket tip the joints reach (loop.reached_tip_m()).
+  void row(double t_s, const sim::ActuatorCommand<N>& cmd, const ClosedLoop<N>& loop, const Vec3<double>& tip_m);
   // Renames run.csv into place; false when writing failed.
   bool finish_csv() { return log_.finish(); }
   // Renames the capture into place (true without one); the loop must no longer show it frames.
@@ -48,6 +49,7 @@ class RunRecorder {
     int applied_force_angle = 0, applied_tip_over = 0;
     int payload_true = 0, payload_estimate = 0, payload_believed = 0;
     int attitude_true = 0, attitude_est = 0;  // roll, pitch each
+    int tip = 0, tip_state = 0, tip_refusal = 0, tip_path = 0;  // tip x, y, z; TipStatus
   } col_{};
 };
 

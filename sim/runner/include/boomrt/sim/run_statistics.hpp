@@ -29,6 +29,23 @@ struct FaultReaction {
                                                 // while the ECU reported it was not running
 };
 
+// One tip or rebalance request over its window: from when it went out to the next
+// request (of either kind) or the end of the run.
+struct TipRequestStats {
+  std::size_t entry = 0;                   // the scenario's set point index
+  SetPointKind kind = SetPointKind::kTipStable;
+  double time_s = 0;                       // sent
+  std::uint8_t sequence = 0;               // its TipSetPoint sequence
+  Vec3<double> target_m = Vec3<double>::Zero();  // the entry's tip; rebalance: the tip when it went out
+  Vec3<double> start_tip_m = Vec3<double>::Zero();
+  double start_min_load_ratio = 0;         // the plant's, when it went out
+  std::optional<can::TipStatus<double>> status;  // the last TipStatus of its sequence the operator received
+  Vec3<double> end_tip_m = Vec3<double>::Zero();  // at the window's end
+  double end_min_load_ratio = 0;
+  double max_deviation_m = 0;              // the reached tip's largest distance from start_tip_m
+  bool open = true;
+};
+
 template <int N>
 class RunStatistics {
  public:
@@ -41,13 +58,18 @@ class RunStatistics {
   void start(const Vec& qd0) { last_qd_ = qd0; }
   // The operator's set point `target` went out at t_s with the boom at q.
   void set_point(double t_s, const Vec& target, const Vec& q);
+  // The scenario's tip entry `p` went out at t_s as the TipSetPoint of `sequence`,
+  // the boom's tip at tip_m and the plant's minimum wheel-load ratio at ratio.
+  void tip_request(double t_s, std::size_t entry, const ScenarioSetPoint& p, std::uint8_t sequence,
+                   const Vec3<double>& tip_m, double ratio);
   // One period: the plant's state at t_s, the actuators' command, the ECU's telemetry
-  // as the boom node received it (t0_us: the bus time of t = 0).
+  // as the boom node received it (t0_us: the bus time of t = 0), the tip the joints reach.
   void observe(double t_s, const sim::ActuatorCommand<N>& cmd, const sim::PlantSample<N>& p,
-               const sim::EcuTelemetry& tel, std::uint64_t t0_us);
+               const sim::EcuTelemetry& tel, std::uint64_t t0_us, const Vec3<double>& tip_m);
 
   const SettlingMeter<N>& meter() const { return meter_; }
   const std::vector<FaultReaction>& reactions() const { return reactions_; }
+  const std::vector<TipRequestStats>& tip_requests() const { return tip_requests_; }
   double min_cop_margin_m() const { return min_cop_margin_m_; }
   double min_load_ratio() const { return min_load_ratio_; }
   bool any_lifted() const { return any_lifted_; }
@@ -62,9 +84,12 @@ class RunStatistics {
 
  private:
   void follow_path(const Vec& q, bool running);
+  void follow_tip(const sim::PlantSample<N>& p, const sim::EcuTelemetry& tel, const Vec3<double>& tip_m);
+  void close_tip_request();
 
   SettlingMeter<N> meter_;
   std::vector<FaultReaction> reactions_;
+  std::vector<TipRequestStats> tip_requests_;
   // The operator's path: from where the boom was when the set point went out to the
   // set point. Its box is where the boom may be while the ECU runs.
   Vec path_from_ = Vec::Zero();

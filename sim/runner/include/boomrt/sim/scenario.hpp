@@ -14,11 +14,25 @@
 
 namespace boomrt::cli {
 
+// What a set point asks for: joint positions (a SetPoint frame), a bucket-tip target
+// with the stability-optimal or the nearest shape, or a rebalance (TipSetPoint frames).
+enum class SetPointKind : std::uint8_t { kJoints, kTipStable, kTipNearest, kRebalance };
+
+const char* to_string(SetPointKind k);  // "joints", "stable", "nearest", "rebalance"
+
 struct ScenarioSetPoint {
   double time_s = 0;        // when the operator sends it
-  std::vector<double> q;    // target [rad] or [m] per joint
+  std::vector<double> q;    // kJoints: target [rad] or [m] per joint
   double move_time_s = 0;   // requested move duration; 0 = as fast as the reference limits allow
+  SetPointKind kind = SetPointKind::kJoints;
+  std::array<double, 3> tip_m{};  // kTipStable, kTipNearest: the tip's target [m, truck axes]
+
+  bool is_tip() const { return kind != SetPointKind::kJoints; }  // sent as a TipSetPoint
 };
+
+// The TipSetPoint's ranges (can/tip_set_point.hpp): tip coordinates and move time.
+constexpr double kMaxTipCoordinate_m = 83.88607;
+constexpr double kMaxTipMoveTime_s = 65.535;
 
 struct ScenarioFault {
   std::string kind;         // a fault name accepted by sim::parse_fault_kind ("sensor-silence", ...)

@@ -38,6 +38,7 @@ class SimRun final : private PeriodObserver<N> {
 
  private:
   void on_set_point(double t_s, const VecN<double, N>& target) override;
+  void on_tip_request(double t_s, std::size_t index, std::uint8_t sequence) override;
   void on_period(double t_s, const sim::ActuatorCommand<N>& cmd) override;
 
   SimOptions o_;
