@@ -11,13 +11,19 @@ can::TipMode tip_mode(SetPointKind k) {
   }
 }
 
-// One message's frames into out (true when they encoded).
-template <class Message>
+// One sample of Message into out's frames (the alive counter advances either way);
+// false when it did not encode.
+template <class Message, class Output>
 bool encode_into(const typename Message::Value& v, std::uint8_t& counter, const can::CanAddressing& a,
-                 std::array<can::Frame, Message::kSpec.frames>& frames) {
-  const bool ok = can::encode_all<Message>(v, counter, a, frames) == can::EncodeStatus::kOk;
+                 std::uint64_t& sent, Output& out) {
+  std::array<can::Frame, Message::kSpec.frames> f{};
+  const bool ok = can::encode_all<Message>(v, counter, a, f) == can::EncodeStatus::kOk;
   counter = can::next_alive_counter(counter);
-  return ok;
+  if (!ok) return false;
+  ++sent;
+  std::copy(f.begin(), f.end(), out.frames.begin());
+  out.count = f.size();
+  return true;
 }
 
 }  // namespace
@@ -67,20 +73,9 @@ bool OperatorConsole<N>::step(std::uint64_t now_us, double t_s, bool ecu_running
   }
   if (sending_ == Sending::kNothing || (!changed && now_us - last_sent_us_ < 100'000)) return false;
   last_sent_us_ = now_us;
-  if (sending_ == Sending::kSetPoint) {
-    std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
-    if (!encode_into<typename Set::SetPoint>(set_point_, counter_, addressing_, f)) return false;
-    ++sent_;
-    std::copy(f.begin(), f.end(), out.frames.begin());
-    out.count = f.size();
-    return true;
-  }
-  std::array<can::Frame, Set::TipSetPoint::kSpec.frames> f{};
-  if (!encode_into<typename Set::TipSetPoint>(tip_, tip_counter_, addressing_, f)) return false;
-  ++tip_sent_;
-  std::copy(f.begin(), f.end(), out.frames.begin());
-  out.count = f.size();
-  return true;
+  return sending_ == Sending::kSetPoint
+             ? encode_into<typename Set::SetPoint>(set_point_, counter_, addressing_, sent_, out)
+             : encode_into<typename Set::TipSetPoint>(tip_, tip_counter_, addressing_, tip_sent_, out);
 }
 
 template class OperatorConsole<4>;
