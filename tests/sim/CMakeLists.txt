@@ -19,6 +19,9 @@ if(TARGET boomrt)
   add_dependencies(boomrt_fault_matrix_two_loops_test boomrt_fault_matrix_machine_file)
   # The chassis tilt sensor through the closed loop: attitude signs, estimate vs truth, tilt faults.
   boomrt_add_cli_test(boomrt_sim_tilt_test SOURCES sim_tilt_test.cpp LABELS unit cli sim)
+  # Bucket-tip set points closed loop: the built-in tip scenarios, the tip reached and
+  # held, the truck's wheel loads stable vs nearest and before vs after a rebalance.
+  boomrt_add_cli_test(boomrt_sim_tip_test SOURCES sim_tip_test.cpp LABELS unit cli sim)
   # Both machine files through every built-in scenario (16 runs at 1 kHz: slow under qemu-user).
   boomrt_add_cli_test(boomrt_builtin_scenarios_supervised_test SOURCES builtin_scenarios_supervised_test.cpp
     LABELS unit cli sim slow)
@@ -50,6 +53,12 @@ if(TARGET boomrt)
   add_test(NAME sim_candump_capture_decodes_as_run_csv
     COMMAND sh -c "rm -rf '${capture_dir}' && ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario paper-sim1 --duration 1 --no-plots --out '${capture_dir}' --candump '${capture_dir}/bus.log' >/dev/null && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/candump_check.py' '${PROJECT_SOURCE_DIR}/config/boomrt.dbc' '${capture_dir}/bus.log' '${capture_dir}/run.csv'")
   set_tests_properties(sim_candump_capture_decodes_as_run_csv PROPERTIES LABELS "unit;cli;sim;crosscheck")
+  # The same with tip set points: the operator's TipSetPoint frames and the ECU's TipStatus
+  # (its state, refusal and path as run.csv has them) in the capture.
+  set(tip_capture_dir ${CMAKE_CURRENT_BINARY_DIR}/candump_tip_capture)
+  add_test(NAME sim_candump_tip_capture_decodes_as_run_csv
+    COMMAND sh -c "rm -rf '${tip_capture_dir}' && ${launcher}'$<TARGET_FILE:boomrt>' sim --scenario tip-reach-side --duration 2 --no-plots --out '${tip_capture_dir}' --candump '${tip_capture_dir}/bus.log' >/dev/null && '${BOOMRT_DEBIAN_PYTHON3}' '${CMAKE_CURRENT_SOURCE_DIR}/candump_check.py' '${PROJECT_SOURCE_DIR}/config/boomrt.dbc' '${tip_capture_dir}/bus.log' '${tip_capture_dir}/run.csv' --tip")
+  set_tests_properties(sim_candump_tip_capture_decodes_as_run_csv PROPERTIES LABELS "unit;cli;sim;crosscheck")
   boomrt_add_gtest(boomrt_candump_line_test SOURCES candump_line_test.cpp LIBS boomrt::sim_runner LABELS unit sim)
 endif()
 # Ctrl-C: the run stops at the next period, says so in its summary and exits 130.

@@ -3,8 +3,10 @@
 third-party reader, Debian python3-can), decodes every frame with canmatrix against
 the DBC (Debian python3-canmatrix) and checks the decoded joint positions and joint
 commands against the run's run.csv: what the capture says went over the bus is what
-the simulation logged.
-usage: candump_check.py DBC CAPTURE RUN_CSV      exit 0 ok, 1 mismatch or missing library
+the simulation logged. Every TipStatus state, refusal and path in the capture is
+run.csv's tip_state, tip_refusal, tip_path in that period. With --tip (a run of tip set
+points) the operator's frames are TipSetPoint instead of SetPoint.
+usage: candump_check.py DBC CAPTURE RUN_CSV [--tip]     exit 0 ok, 1 mismatch or missing library
 """
 import csv
 import json
@@ -19,7 +21,8 @@ SSI2_PGN = 0xF029
 
 
 def main():
-    if len(sys.argv) != 4:
+    tip = sys.argv[4:] == ["--tip"]
+    if len(sys.argv) != 4 and not tip:
         print(__doc__)
         return 2
     try:
@@ -56,6 +59,14 @@ def main():
         row = rows.get(t_us)
         if row is None:
             continue
+        if frame.name == "TipStatus0":
+            # The operator has the sample with its last frame, in the same period (lockstep).
+            for name, column in (("TipState", "tip_state"), ("TipRefusal", "tip_refusal"), ("TipPath", "tip_path")):
+                checked += 1
+                if row[column] == "" or signals[name] != float(row[column]):
+                    failures.append("%s.%s at t = %.6f s: capture %r, run.csv %s %r" %
+                                    (frame.name, name, t_us * 1e-6, signals[name], column, row[column]))
+            continue
         if frame.name.startswith("JointPositions"):
             kind, column, unit_tol = "Position", "q_%s_", None
         elif frame.name.startswith("JointCommands"):
@@ -74,7 +85,7 @@ def main():
                 failures.append("%s.%s at t = %.6f s: capture %r, run.csv %s %r" %
                                 (frame.name, name, t_us * 1e-6, value, key, row[key]))
     for needed in ("JointPositions0", "JointCommands0", "JointEfforts0", "ControllerStatus", "WheelLoads",
-                   "SetPoint0", "PayloadEstimate", "SSI2"):
+                   "TipSetPoint0" if tip else "SetPoint0", "TipStatus0", "PayloadEstimate", "SSI2"):
         if counts.get(needed, 0) == 0:
             failures.append("no %s frame in the capture" % needed)
     if checked == 0:

@@ -8,6 +8,10 @@ namespace boomrt::cli {
 namespace {
 
 constexpr double kHalfPi = 1.5707963267948966;
+// The tip scenarios' target: over the left side, level with the turntable's axis
+// ([boom.mount] 1.2 m behind the sprung CG), 5 m out and 7 m up [m, truck axes].
+constexpr std::array<double, 3> kSideTarget_m = {-1.2, 5.0, 7.0};
+constexpr double kTipMoveTime_s = 6.0;
 
 // The paper's four revolute joints (turntable, lower boom, upper boom, bucket) on
 // `boom`: revolute joints take the values in order, prismatic joints are retracted.
@@ -58,7 +62,8 @@ const char* to_string(SetPointKind k) {
 
 const std::vector<std::string>& builtin_scenario_names() {
   static const std::vector<std::string> names = {"paper-sim1",        "paper-sim2",       "slew-to-side",
-                                                 "tip-over-approach", "unknown-overload", "slope-5deg"};
+                                                 "tip-over-approach", "unknown-overload", "slope-5deg",
+                                                 "tip-reach-side",    "tip-reach-side-nearest", "rebalance"};
   return names;
 }
 
@@ -125,6 +130,31 @@ bool builtin_scenario(const std::string& name, const Model<double, N>& boom, Sce
     out.start_q = with_extension(boom, paper_pose(boom, {0.0, 0.15, 0.0, 0.0}), 1.0);
     out.set_points.push_back({0.5, with_extension(boom, paper_pose(boom, {kHalfPi, 0.15, 0.0, 0.0}), 1.0), 0.0});
     out.duration_s = 12;
+  } else if (name == "tip-reach-side" || name == "tip-reach-side-nearest" || name == "rebalance") {
+    // The rated load, the boom raised over the cab with the extension out; the operator
+    // asks for the bucket tip far over the left side (a target the level platform
+    // reaches only with the lower boom high or the extension part way: the shape
+    // matters). Stable: the ECU's search picks the shape the truck stands best under;
+    // nearest: the shape nearest the start, what a tip controller without the search
+    // takes. Rebalance: the nearest shape first, then the tip held while the telescope
+    // moves to the family's best margin.
+    const bool nearest = name != "tip-reach-side";
+    const bool rebalance = name == "rebalance";
+    out.description = rebalance
+                          ? "rated payload: tip far over the left side with the nearest shape, then rebalanced in place"
+                          : std::string("rated payload: the bucket tip from over the cab to far over the left side, ") +
+                                (nearest ? "the shape nearest the start" : "the stability-optimal shape");
+    // Rebalance starts retracted with the booms part way up: the nearest shape there
+    // leaves the telescope room to move along the family with the tip held.
+    out.start_q = rebalance ? paper_pose(boom, {0.0, 0.6, 0.5, -1.1})
+                            : with_extension(boom, paper_pose(boom, {0.0, 0.3, 1.0, -1.3}), 1.0);
+    out.set_points.push_back({0.5, {}, kTipMoveTime_s, nearest ? SetPointKind::kTipNearest : SetPointKind::kTipStable,
+                              kSideTarget_m});
+    out.duration_s = 14;
+    if (rebalance) {
+      out.set_points.push_back({10.0, {}, kTipMoveTime_s, SetPointKind::kRebalance, {}});
+      out.duration_s = 20;
+    }
   } else {
     std::string list;
     for (const std::string& n : builtin_scenario_names()) list += (list.empty() ? "" : ", ") + n;
