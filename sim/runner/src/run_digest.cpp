@@ -44,6 +44,10 @@ void print_tip_request(std::FILE* out, const TipRequestStats& r) {
   if (st.path != can::TipPath::kNone) std::fprintf(out, " by %s", can::to_string(st.path));
   std::fprintf(out, ", tip %.1f mm off", (r.end_tip_m - t).norm() * 1e3);
   if (r.kind == SetPointKind::kRebalance) std::fprintf(out, " (at most %.1f mm on the way)", r.max_deviation_m * 1e3);
+  if (st.state == can::TipState::kRefused && st.path == can::TipPath::kNone) {
+    std::fprintf(out, "\n");  // no shape was chosen: no ratios to tell
+    return;
+  }
   std::fprintf(out, "\n    ECU: min wheel-load ratio %.3f, the nearest shape's %.3f; the truck's %.3f -> %.3f\n",
                st.min_load_ratio, st.naive_min_load_ratio, r.start_min_load_ratio, r.end_min_load_ratio);
 }
