@@ -8,6 +8,10 @@ namespace boomrt::cli {
 namespace {
 
 constexpr double kHalfPi = 1.5707963267948966;
+// The tip scenarios' target: over the left side, level with the turntable's axis
+// ([boom.mount] 1.2 m behind the sprung CG), 5 m out and 7 m up [m, truck axes].
+constexpr std::array<double, 3> kSideTarget_m = {-1.2, 5.0, 7.0};
+constexpr double kTipMoveTime_s = 6.0;
 
 // The paper's four revolute joints (turntable, lower boom, upper boom, bucket) on
 // `boom`: revolute joints take the values in order, prismatic joints are retracted.
@@ -46,9 +50,20 @@ std::string joint_list(const std::vector<double>& q) {
 
 }  // namespace
 
+const char* to_string(SetPointKind k) {
+  switch (k) {
+    case SetPointKind::kJoints: return "joints";
+    case SetPointKind::kTipStable: return "stable";
+    case SetPointKind::kTipNearest: return "nearest";
+    case SetPointKind::kRebalance: return "rebalance";
+  }
+  return "?";
+}
+
 const std::vector<std::string>& builtin_scenario_names() {
   static const std::vector<std::string> names = {"paper-sim1",        "paper-sim2",       "slew-to-side",
-                                                 "tip-over-approach", "unknown-overload", "slope-5deg"};
+                                                 "tip-over-approach", "unknown-overload", "slope-5deg",
+                                                 "tip-reach-side",    "tip-reach-side-nearest", "rebalance"};
   return names;
 }
 
@@ -115,6 +130,31 @@ bool builtin_scenario(const std::string& name, const Model<double, N>& boom, Sce
     out.start_q = with_extension(boom, paper_pose(boom, {0.0, 0.15, 0.0, 0.0}), 1.0);
     out.set_points.push_back({0.5, with_extension(boom, paper_pose(boom, {kHalfPi, 0.15, 0.0, 0.0}), 1.0), 0.0});
     out.duration_s = 12;
+  } else if (name == "tip-reach-side" || name == "tip-reach-side-nearest" || name == "rebalance") {
+    // The rated load, the boom raised over the cab with the extension out; the operator
+    // asks for the bucket tip far over the left side (a target the level platform
+    // reaches only with the lower boom high or the extension part way: the shape
+    // matters). Stable: the ECU's search picks the shape the truck stands best under;
+    // nearest: the shape nearest the start, what a tip controller without the search
+    // takes. Rebalance: the nearest shape first, then the tip held while the telescope
+    // moves to the family's best margin.
+    const bool nearest = name != "tip-reach-side";
+    const bool rebalance = name == "rebalance";
+    out.description = rebalance
+                          ? "rated payload: tip far over the left side with the nearest shape, then rebalanced in place"
+                          : std::string("rated payload: the bucket tip from over the cab to far over the left side, ") +
+                                (nearest ? "the shape nearest the start" : "the stability-optimal shape");
+    // Rebalance starts retracted with the booms part way up: the nearest shape there
+    // leaves the telescope room to move along the family with the tip held.
+    out.start_q = rebalance ? paper_pose(boom, {0.0, 0.6, 0.5, -1.1})
+                            : with_extension(boom, paper_pose(boom, {0.0, 0.3, 1.0, -1.3}), 1.0);
+    out.set_points.push_back({0.5, {}, kTipMoveTime_s, nearest ? SetPointKind::kTipNearest : SetPointKind::kTipStable,
+                              kSideTarget_m});
+    out.duration_s = 14;
+    if (rebalance) {
+      out.set_points.push_back({10.0, {}, kTipMoveTime_s, SetPointKind::kRebalance, {}});
+      out.duration_s = 20;
+    }
   } else {
     std::string list;
     for (const std::string& n : builtin_scenario_names()) list += (list.empty() ? "" : ", ") + n;
@@ -152,13 +192,19 @@ bool check_scenario(const Scenario& s, const Model<double, N>& boom, std::string
   for (std::size_t k = 0; k < s.set_points.size(); ++k) {
     const ScenarioSetPoint& p = s.set_points[k];
     const std::string what = "set point " + std::to_string(k + 1);
-    if (!check_pose(p.q, what)) return false;
+    if (p.kind == SetPointKind::kJoints && !check_pose(p.q, what)) return false;
+    for (const double c : p.tip_m) {
+      if (!std::isfinite(c) || std::fabs(c) > kMaxTipCoordinate_m) {
+        error = "scenario '" + s.name + "': " + what + ": tip coordinates must be finite and within +-83.886 m";
+        return false;
+      }
+    }
     if (!(p.time_s >= last) || !std::isfinite(p.time_s)) {
       error = "scenario '" + s.name + "': " + what + ": times must be finite and in order";
       return false;
     }
-    if (!(p.move_time_s >= 0) || !std::isfinite(p.move_time_s)) {
-      error = "scenario '" + s.name + "': " + what + ": move_time must be finite and >= 0";
+    if (!(p.move_time_s >= 0) || !std::isfinite(p.move_time_s) || (p.is_tip() && p.move_time_s > kMaxTipMoveTime_s)) {
+      error = "scenario '" + s.name + "': " + what + ": move_time must be finite and >= 0 (a tip set point's <= 65.535 s)";
       return false;
     }
     last = p.time_s;
