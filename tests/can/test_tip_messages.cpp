@@ -176,7 +176,7 @@ TEST(TipStatus, NamesOfEveryValue) {
   for (std::uint8_t i = 0; i <= kTipStateMax; ++i) EXPECT_STREQ(to_string(static_cast<TipState>(i)), states[i]);
   const char* const refusals[] = {"none",        "not-running", "invalid-target", "below-ground",
                                   "out-of-reach", "joint-limit", "clearance",      "unsupported",
-                                  "superseded",  "reference-refused", "overload"};
+                                  "superseded",  "reference-refused", "overload", "cannot-hold-tip"};
   for (std::uint8_t i = 0; i <= kTipRefusalMax; ++i) {
     EXPECT_STREQ(to_string(static_cast<TipRefusal>(i)), refusals[i]);
   }

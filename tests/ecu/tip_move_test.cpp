@@ -83,7 +83,8 @@ Outcome run(TipMove<double, N>& move, const Rig<N>& r, const VecN<double, N>& q0
   t.q_target = q0;
   t.q_estimate = q0;
   t.state = control::SystemState::kRun;
-  t.gravity_truck_mps2 = g;
+  t.gravity_slope_truck_mps2 = g;
+  t.gravity_attitude_truck_mps2 = g;
   std::vector<VecN<double, 5>> visited;
   VecN<double, 5> q5 = VecN<double, 5>::Zero();
   q5.head<N>() = q0;
@@ -204,7 +205,8 @@ TEST(TipMove, RebalanceHoldsTheTipAndEndsNoWorseThanItStarted) {
   int moved = 0;
   for (const VecN<double, 5>& q0 :
        {level_pose(0.5, 0.6, -0.1, 0.0), level_pose(1.5, 0.3, 0.3, 0.6), level_pose(1.2, 0.8, 0.0, 1.1),
-        level_pose(3.0, 0.4, 0.2, 1.0)}) {
+        level_pose(3.0, 0.4, 0.2, 1.0), level_pose(2.0, 1.0, 0.0, 0.5), level_pose(0.8, 1.3, -0.2, 0.9),
+        level_pose(4.5, 1.1, -0.1, 0.3)}) {
     TipMove<double, 5> move;
     ASSERT_EQ(move.configure(r.boom, r.truck, r.cfg.stability, r.tip, r.exec.reference), TipChainError::kOk);
     const Vec3<double> tip0 = tip_of(r, q0);
@@ -228,7 +230,7 @@ TEST(TipMove, RebalanceHoldsTheTipAndEndsNoWorseThanItStarted) {
     ASSERT_EQ(res.verdict, bt::TipShapeVerdict::kOk);
     EXPECT_GE(move.report().min_load_ratio, s.naive().min_load_ratio - 1e-12);
   }
-  EXPECT_GE(moved, 2);
+  EXPECT_GE(moved, 4);
 }
 
 TEST(TipMove, RefusalsSayWhy) {
@@ -254,7 +256,8 @@ TEST(TipMove, RefusalsSayWhy) {
   TipMoveTick<double, 5> t;
   t.believed_boom = &r.boom;
   t.q_target = q0;
-  t.gravity_truck_mps2 = g;
+  t.gravity_slope_truck_mps2 = g;
+  t.gravity_attitude_truck_mps2 = g;
   t.state = control::SystemState::kHold;
   VecN<double, 5> sp;
   double T;
@@ -267,6 +270,14 @@ TEST(TipMove, RefusalsSayWhy) {
   EXPECT_EQ(move.report().state, TipMoveState::kSearching);
   move.supersede();
   EXPECT_EQ(move.report().refusal, TipMoveRefusal::kSuperseded);
+  // Rebalance from a shape off the level-platform family (the bucket on its stop):
+  // the tip cannot be held along it.
+  TipMove<double, 5> off;
+  ASSERT_EQ(off.configure(r.boom, r.truck, r.cfg.stability, r.tip, r.exec.reference), TipChainError::kOk);
+  VecN<double, 5> on_stop = q0;
+  on_stop[4] = r.boom.q_min[4];
+  (void)run(off, r, on_stop, g, TipMoveMode::kRebalance, Vec3<double>::Zero());
+  EXPECT_EQ(off.report().refusal, TipMoveRefusal::kCannotHoldTip) << ecu::to_string(off.report().refusal);
   // A boom without a telescope cannot rebalance.
   const Rig<4> p = make_rig(boomrt::test::paper_machine(), 100.0);
   TipMove<double, 4> paper;
@@ -274,7 +285,8 @@ TEST(TipMove, RefusalsSayWhy) {
   TipMoveTick<double, 4> t4;
   t4.believed_boom = &p.boom;
   t4.state = control::SystemState::kRun;
-  t4.gravity_truck_mps2 = g;
+  t4.gravity_slope_truck_mps2 = g;
+  t4.gravity_attitude_truck_mps2 = g;
   VecN<double, 4> sp4;
   paper.request(TipMoveMode::kRebalance, Vec3<double>::Zero(), 0.0);
   (void)paper.step(t4, sp4, T);
@@ -304,7 +316,8 @@ TEST(TipMove, WorksOnlyOnTicksWithRoomAndACopyGoesOnAsTheOriginal) {
   t.believed_boom = &r.boom;
   t.q_target = q0;
   t.state = control::SystemState::kRun;
-  t.gravity_truck_mps2 = g;
+  t.gravity_slope_truck_mps2 = g;
+  t.gravity_attitude_truck_mps2 = g;
   VecN<double, 5> sp;
   double T;
   original->request(TipMoveMode::kStable, target, 0.0);

@@ -42,8 +42,9 @@ enum class TipRefusal : std::uint8_t {
   kSuperseded = 8,        // a newer request replaced this one
   kReferenceRefused = 9,  // the motion's reference was refused (the envelope, the limits)
   kOverload = 10,         // the payload is over the rated capacity
+  kCannotHoldTip = 11,    // rebalance: no path along the family holds the tip within its tolerance
 };
-constexpr std::uint8_t kTipRefusalMax = 10;
+constexpr std::uint8_t kTipRefusalMax = 11;
 
 enum class TipPath : std::uint8_t {
   kNone = 0,
@@ -79,6 +80,7 @@ constexpr const char* to_string(TipRefusal r) {
     case TipRefusal::kSuperseded: return "superseded";
     case TipRefusal::kReferenceRefused: return "reference-refused";
     case TipRefusal::kOverload: return "overload";
+    case TipRefusal::kCannotHoldTip: return "cannot-hold-tip";
   }
   return "?";
 }

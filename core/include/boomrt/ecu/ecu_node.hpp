@@ -124,6 +124,7 @@ static_assert(static_cast<int>(can::TipEdge::kNone) == static_cast<int>(truck::E
 static_assert(static_cast<int>(can::TipMode::kRebalance) == static_cast<int>(TipMoveMode::kRebalance) &&
                   static_cast<int>(can::TipState::kRefused) == static_cast<int>(TipMoveState::kRefused) &&
                   static_cast<int>(can::TipRefusal::kOverload) == static_cast<int>(TipMoveRefusal::kOverload) &&
+                  static_cast<int>(can::TipRefusal::kCannotHoldTip) == static_cast<int>(TipMoveRefusal::kCannotHoldTip) &&
                   static_cast<int>(can::TipRefusal::kSuperseded) == static_cast<int>(TipMoveRefusal::kSuperseded) &&
                   static_cast<int>(can::TipPath::kAlongFamily) == static_cast<int>(TipMovePath::kAlongFamily),
               "the tip wire enums mirror the tip move's (docs/can.md lists them)");
@@ -327,8 +328,9 @@ class EcuNode {
     t.q_target = executive_.reference_target();
     t.reference_arrived = out_.reference.arrived;
     t.state = out_.fault.state;
-    t.gravity_truck_mps2 = truck::gravity_in_truck(truck_->gravity_mps2, in_.attitude_measured ? in_.chassis_roll_rad : in_.slope_roll_rad,
-                                                   in_.attitude_measured ? in_.chassis_pitch_rad : in_.slope_pitch_rad);
+    t.gravity_slope_truck_mps2 = truck::gravity_in_truck(truck_->gravity_mps2, out_.slope_roll_rad, out_.slope_pitch_rad);
+    t.gravity_attitude_truck_mps2 =
+        truck::gravity_in_truck(truck_->gravity_mps2, out_.attitude_roll_rad, out_.attitude_pitch_rad);
     t.waypoint_refused = waypoint && out_.counters.set_points_refused != refused_before;
     t.waypoint_overload = waypoint && out_.counters.overload_refused_set_points != overload_before;
     t.may_work = (paths_ & kCostly) == 0U;

@@ -234,6 +234,13 @@ struct TickOutput {
   truck::Stability<S> stability{};
   S margin = S(0);                // centre-of-pressure margin in the wheel polygon, boom held at its pose [m]
   S margin_predicted = S(0);      // the same at the operator's predicted pose [m]
+  // The ground's slope under the truck this tick (a measured attitude less the ride
+  // model's lean, or the configured slope) and the chassis attitude the envelope took
+  // (the measurement, or the slope plus that lean) [rad, ISO 8855].
+  S slope_roll_rad = S(0);
+  S slope_pitch_rad = S(0);
+  S attitude_roll_rad = S(0);
+  S attitude_pitch_rad = S(0);
   control::PayloadReport<S> payload_estimate{};  // the estimator's latest report
   control::PayloadBelief<S> payload{};           // what the models use this tick
   ExecutiveCounters counters{};
@@ -478,6 +485,10 @@ class Executive {
     const S lean_roll = measured ? in.chassis_roll_rad : slope_roll + truck_data_.state.roll_rad;
     const S lean_pitch = measured ? in.chassis_pitch_rad : slope_pitch + truck_data_.state.pitch_rad;
     const Vec3<S> g_leaning = truck::gravity_in_truck(truck.gravity_mps2, lean_roll, lean_pitch);
+    out.slope_roll_rad = slope_roll;
+    out.slope_pitch_rad = slope_pitch;
+    out.attitude_roll_rad = lean_roll;
+    out.attitude_pitch_rad = lean_pitch;
     const VecN<S, N> q_pred = x.q + config_.envelope_lookahead_s * reference_.path_qd();
     out.margin =
         truck::applied_cop_margin(truck, truck::held_boom_cg_wrench(boom, data_, x.q, g_leaning), g_leaning);

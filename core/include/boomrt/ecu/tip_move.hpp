@@ -17,7 +17,8 @@
 //              closed form); the next one when the reference has arrived.
 // Rebalance keeps the tip where the reference holds it and moves along the target's
 // one-parameter family (the telescope's extension, the present turntable and elbow
-// branch, within the feasible run around the present extension) to the branch's best
+// branch: the one whose inverse at the present extension is the present shape, found
+// one branch a unit; within the feasible run around the present extension) to its best
 // shape: the waypoints are the inverse at evenly spaced extensions, as many (up to
 // kMaxWaypoints) as keep the tip within hold_tolerance_m along the joint-space chords
 // between them (checked at every sampled point; refused when they do not: near a
@@ -50,6 +51,7 @@ enum class TipMoveRefusal : std::uint8_t {
   kSuperseded,       // a joint set point replaced it
   kReferenceRefused, // the executive refused a waypoint
   kOverload,         // overloaded: the executive refused a margin-reducing waypoint
+  kCannotHoldTip,    // rebalance: no path along the family holds the tip within hold_tolerance_m
 };
 enum class TipMovePath : std::uint8_t { kNone, kDirect, kRetractFirst, kRetractRaiseSlew, kAlongFamily };
 
@@ -98,7 +100,10 @@ struct TipMoveTick {
   VecN<S, N> q_target = VecN<S, N>::Zero();  // where the reference comes to rest
   bool reference_arrived = true;
   control::SystemState state = control::SystemState::kInit;
-  Vec3<S> gravity_truck_mps2 = Vec3<S>::Zero();  // along the chassis attitude
+  // The ground's slope (the search's quasi-static solve adds the body's lean itself)
+  // and the chassis attitude with the lean (the path's margins, as the envelope's).
+  Vec3<S> gravity_slope_truck_mps2 = Vec3<S>::Zero();
+  Vec3<S> gravity_attitude_truck_mps2 = Vec3<S>::Zero();
   bool waypoint_refused = false;   // the executive refused the waypoint issued last
   bool waypoint_overload = false;  // ... by the overload check
   bool may_work = true;            // the tick has room for one unit of work
@@ -141,10 +146,11 @@ class TipMove {
   const VecN<S, N>& waypoint(int k) const { return path_[static_cast<std::size_t>(k)]; }
 
  private:
-  enum class Phase : std::uint8_t { kBegin, kScan, kFamily, kCheck };
+  enum class Phase : std::uint8_t { kBranch, kFamily, kCheck };
   void refuse(TipMoveRefusal why);
   void start(const TipMoveTick<S, N>& t);
   void search_unit(const TipMoveTick<S, N>& t);
+  void branch_unit();
   void family_unit();
   void check_unit();
   bool next_path();
@@ -167,8 +173,9 @@ class TipMove {
   Vec3<S> target_ = Vec3<S>::Zero();
   S move_time_s_ = S(0);
   bool pending_ = false;
-  Phase phase_ = Phase::kBegin;
-  Vec3<S> gravity_ = Vec3<S>::Zero();
+  Phase phase_ = Phase::kCheck;
+  Vec3<S> slope_gravity_ = Vec3<S>::Zero();
+  Vec3<S> attitude_gravity_ = Vec3<S>::Zero();
   VecN<S, N> q_start_ = VecN<S, N>::Zero();
 
   // The path under check, then the one taken.
@@ -192,6 +199,8 @@ class TipMove {
   ElbowBranch elbow_ = ElbowBranch::kUp;
   S family_from_m_ = S(0), family_to_m_ = S(0);
   int family_next_ = 0;
+  int branch_probe_ = 0;
+  S branch_distance_ = S(0);
   int family_count_ = 0;
 
   TipMoveReport<S, N> report_{};

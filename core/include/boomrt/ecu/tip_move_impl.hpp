@@ -34,6 +34,7 @@ inline const char* to_string(TipMoveRefusal r) {
     case TipMoveRefusal::kSuperseded: return "superseded";
     case TipMoveRefusal::kReferenceRefused: return "reference-refused";
     case TipMoveRefusal::kOverload: return "overload";
+    case TipMoveRefusal::kCannotHoldTip: return "cannot-hold-tip";
   }
   return "?";
 }
@@ -81,7 +82,8 @@ TipMove<S, N, K>& TipMove<S, N, K>::operator=(const TipMove& o) {
   move_time_s_ = o.move_time_s_;
   pending_ = o.pending_;
   phase_ = o.phase_;
-  gravity_ = o.gravity_;
+  slope_gravity_ = o.slope_gravity_;
+  attitude_gravity_ = o.attitude_gravity_;
   q_start_ = o.q_start_;
   path_ = o.path_;
   waypoints_ = o.waypoints_;
@@ -102,6 +104,8 @@ TipMove<S, N, K>& TipMove<S, N, K>::operator=(const TipMove& o) {
   family_from_m_ = o.family_from_m_;
   family_to_m_ = o.family_to_m_;
   family_next_ = o.family_next_;
+  branch_probe_ = o.branch_probe_;
+  branch_distance_ = o.branch_distance_;
   family_count_ = o.family_count_;
   report_ = o.report_;
   counters_ = o.counters_;
@@ -165,13 +169,14 @@ void TipMove<S, N, K>::start(const TipMoveTick<S, N>& t) {
     return refuse(TipMoveRefusal::kUnsupported);
   }
   model_ = *t.believed_boom;  // the payload believed now, for the whole request
-  gravity_ = t.gravity_truck_mps2;
+  slope_gravity_ = t.gravity_slope_truck_mps2;
+  attitude_gravity_ = t.gravity_attitude_truck_mps2;
   q_start_ = t.q_target;
   if (mode_ == TipMoveMode::kRebalance) {
     target_ = tip_truck(q_start_);
     report_.tip_truck_m = target_;
   }
-  const truck::TipShapeVerdict v = search_.begin(target_, gravity_, q_start_);
+  const truck::TipShapeVerdict v = search_.begin(target_, slope_gravity_, q_start_);
   if (v != truck::TipShapeVerdict::kOk) refuse(detail::refusal_for(v));
 }
 
@@ -196,6 +201,8 @@ bool TipMove<S, N, K>::step(const TipMoveTick<S, N>& t, VecN<S, N>& set_point, S
       ++counters_.units;
       if (report_.state == TipMoveState::kSearching) {
         search_unit(t);
+      } else if (phase_ == Phase::kBranch) {
+        branch_unit();
       } else if (phase_ == Phase::kFamily) {
         family_unit();
       } else {
@@ -240,10 +247,9 @@ void TipMove<S, N, K>::search_unit(const TipMoveTick<S, N>& t) {
   report_.naive_cop_margin_m = naive.cop_margin_m;
   report_.state = TipMoveState::kPlanning;
   if (mode_ == TipMoveMode::kRebalance) {
-    if (!choose_rebalance_goal()) return;
-    phase_ = Phase::kFamily;
-    waypoints_ = 0;
-    family_next_ = 1;
+    phase_ = Phase::kBranch;
+    branch_probe_ = 0;
+    branch_distance_ = std::numeric_limits<S>::infinity();
     return;
   }
   const truck::TipShape<S, N>& goal = mode_ == TipMoveMode::kNearest ? naive : search_.chosen();
@@ -256,15 +262,39 @@ void TipMove<S, N, K>::search_unit(const TipMoveTick<S, N>& t) {
   (void)next_path();
 }
 
+// Rebalance: the branch the present shape is on, one inverse at the present extension a
+// unit (four units). A shape on none (its platform not at the configured pitch, say)
+// is not on the family: the tip cannot be held along it.
+template <typename S, int N, int K>
+void TipMove<S, N, K>::branch_unit() {
+  const TurntableBranch turntable = (branch_probe_ & 1) != 0 ? TurntableBranch::kBack : TurntableBranch::kFront;
+  const ElbowBranch elbow = (branch_probe_ & 2) != 0 ? ElbowBranch::kDown : ElbowBranch::kUp;
+  const Vec3<S> target0 = model_.R_mount.transpose() * (target_ - model_.mount_position_m);
+  VecN<S, N> q;
+  const TipSolveStatus st = search_.chain().solve(target0, config_.shape.platform_rad,
+                                                  q_start_[search_.chain().free_joint()], turntable, elbow, q);
+  const S d = st == TipSolveStatus::kOk ? (q - q_start_).squaredNorm() : std::numeric_limits<S>::infinity();
+  if (d < branch_distance_) {
+    branch_distance_ = d;
+    turntable_ = turntable;
+    elbow_ = elbow;
+  }
+  if (++branch_probe_ < Shape::kBranches) return;
+  // 1e-4 rad (or m) in every joint (float's inverse is good to ~1e-5): the present
+  // shape is a member of the family; the other branches differ by tenths.
+  if (!(branch_distance_ <= S(N) * S(1e-8))) return refuse(TipMoveRefusal::kCannotHoldTip);
+  if (!choose_rebalance_goal()) return;
+  phase_ = Phase::kFamily;
+  waypoints_ = 0;
+  family_next_ = 1;
+}
+
 // The present branch's best shape within the feasible run of scan samples around the
 // present extension (and the run's bisected ends): the family can be followed there
 // without leaving the limits or the clearance.
 template <typename S, int N, int K>
 bool TipMove<S, N, K>::choose_rebalance_goal() {
   constexpr int kBranches = Shape::kBranches;
-  const truck::TipShape<S, N>& naive = search_.naive();
-  turntable_ = naive.turntable;
-  elbow_ = naive.elbow;
   const int b = (turntable_ == TurntableBranch::kBack ? 1 : 0) | (elbow_ == ElbowBranch::kDown ? 2 : 0);
   const int e = search_.chain().free_joint();
   const S lo = search_.chain().free_min(), hi = search_.chain().free_max();
@@ -402,7 +432,8 @@ bool TipMove<S, N, K>::next_path() {
 
 template <typename S, int N, int K>
 void TipMove<S, N, K>::sample(const VecN<S, N>& q, S& margin, S& clearance, S& deviation) {
-  margin = truck::applied_cop_margin(*truck_, truck::held_boom_cg_wrench(model_, data_, q, gravity_), gravity_);
+  margin = truck::applied_cop_margin(*truck_, truck::held_boom_cg_wrench(model_, data_, q, attitude_gravity_),
+                                     attitude_gravity_);
   const Vec3<S> tip = tip_truck(q);
   clearance = search_.clearance_of(q);
   deviation = (tip - target_).norm();
@@ -454,7 +485,8 @@ void TipMove<S, N, K>::check_unit() {
       phase_ = Phase::kFamily;
       return;
     }
-    if (!holds || !path_clear_) return refuse(TipMoveRefusal::kClearance);
+    if (!holds) return refuse(TipMoveRefusal::kCannotHoldTip);
+    if (!path_clear_) return refuse(TipMoveRefusal::kClearance);
     return take(false);
   }
   const S warning = config_.shape.warning_margin_m;
