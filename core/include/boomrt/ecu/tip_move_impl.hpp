@@ -416,18 +416,21 @@ int TipMove<S, N, K>::points_in(const VecN<S, N>& a, const VecN<S, N>& b) const 
   return !(n >= S(1)) ? 1 : (n > S(kMaxSamplesPerSegment) ? kMaxSamplesPerSegment : static_cast<int>(n));
 }
 
-// kSamplesPerUnit points of the path under check. The start's own clearance is the
+// kSamplesPerUnit points of the path under check, the start's own among them on a
+// path's first unit (so no unit samples more). The start's own clearance is the
 // floor when it is below the configured one (a boom on its rest may sit lower).
 template <typename S, int N, int K>
 void TipMove<S, N, K>::check_unit() {
+  int n = 0;
   if (segment_ == 0 && point_ == 0) {
     S m = S(0), d = S(0);
     sample(q_start_, m, floor_m_, d);
     floor_m_ = std::fmin(floor_m_, config_.shape.clearance_m);
     path_min_ = m;
     point_ = 1;
+    n = 1;
   }
-  for (int n = 0; n < kSamplesPerUnit && segment_ < waypoints_; ++n) {
+  for (; n < kSamplesPerUnit && segment_ < waypoints_; ++n) {
     const VecN<S, N>& a = segment_ == 0 ? q_start_ : path_[static_cast<std::size_t>(segment_ - 1)];
     const VecN<S, N>& b = path_[static_cast<std::size_t>(segment_)];
     const int points = points_in(a, b);
