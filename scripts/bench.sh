@@ -5,8 +5,9 @@
 # then the ECU tick's instruction count for three input sets (executive alone, and the
 # whole EcuNode tick: frames in, one tick, frames out), which must agree within 1 %;
 # then the EcuNode tick's paths (tests/bench/ecu_node_paths.hpp): the instructions of
-# one tick taking each, the worst marked, and its ratio to the steady tick; and the
-# costliest single step(1) of the tip-shape search.
+# one tick taking each (of a replan's and a tip move's phases, the costliest of their
+# ticks), the worst marked, and its ratio to the steady tick; and the costliest single
+# step(1) of the tip-shape search.
 # usage: scripts/bench.sh [BENCHMARK_FILTER_REGEX]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -14,7 +15,7 @@ cd "$root"
 scripts/install-deps.sh host >&2
 [ -f build/release/CMakeCache.txt ] || cmake --preset release >/dev/null
 cmake --build --preset release --target boomrt-bench boomrt-callcount -j "$(nproc)" >/dev/null
-filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick|boomrt_ecu_node_tick_worst|boomrt_ecu_node_tick_steady_on_copy)$}"
+filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick|boomrt_ecu_node_tick_worst|boomrt_ecu_node_tick_steady_on_copy|boomrt_ecu_node_tick_tip_search|boomrt_ecu_node_tick_tip_plan)$}"
 json="$(mktemp)"
 trap 'rm -f "$json"' EXIT
 build/release/tests/bench/boomrt-bench --benchmark_filter="$filter" --benchmark_repetitions=5 \
@@ -45,17 +46,27 @@ tip_step_worst() {
   cat "$dir"/cg.out.* | sed -n 's/^summary: *\([0-9]*\).*/\1/p' | sort -n | tail -1
   rm -rf "$dir"
 }
+# A path taken on many ticks (a replan's search, a tip move's phases): every tick
+# that takes it passes through measured_tick, callgrind dumps each (--dump-after);
+# prints the costliest dump's instructions, its occurrence (1-based, for path:NAME K)
+# and the number of ticks.
+path_worst() {
+  local dir
+  dir="$(mktemp -d)"
+  LD_BIND_NOW=1 valgrind --tool=callgrind --callgrind-out-file="$dir/cg.out" --toggle-collect='*measured_tick*' \
+    --dump-after='(anonymous namespace)::measured_tick(boomrt::bench::EcuNodePathBench&, unsigned long)' \
+    build/release/tests/bench/boomrt-callcount "path_each:$1" 0 >/dev/null 2>&1
+  for f in $(ls -v "$dir"/cg.out.*); do sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$f"; done |
+    awk '$1 > w { w = $1; at = NR } END { printf "%d %d %d\n", w, at, NR }'
+  rm -rf "$dir"
+}
 paths_table="$(mktemp)"
 trap 'rm -f "$json" "$paths_table"' EXIT
 while IFS=$'\t' read -r name what; do
-  if [ "$name" = replan ]; then
-    # Every tick of the search: the costliest one counts.
-    worst=0 occ=1
-    while n=$(path_tick "$name" "$occ") && [ "${n:-0}" -gt 0 ]; do
-      [ "$n" -gt "$worst" ] && worst=$n
-      occ=$((occ + 1))
-    done
-    printf '%s\t%s (costliest of %d ticks)\t%s\n' "$name" "$what" $((occ - 1)) "$worst" >>"$paths_table"
+  if [ "$name" = replan ] || [ "${name#tip_}" != "$name" ]; then
+    # Every tick of the phase: the costliest one counts.
+    read -r worst at count < <(path_worst "$name")
+    printf '%s\t%s (costliest of %d ticks, occurrence %d)\t%s\n' "$name" "$what" "$count" "$at" "$worst" >>"$paths_table"
   else
     printf '%s\t%s\t%s\n' "$name" "$what" "$(path_tick "$name" 0)" >>"$paths_table"
   fi
@@ -113,6 +124,10 @@ w, sc, st = (med.get(k) for k in ("BM_boomrt_ecu_node_tick_worst", "BM_boomrt_ec
 if w and sc and st:
     print(f"timed: worst {w:.0f} ns / steady on a copy {sc:.0f} ns = {w / sc:.2f}x "
           f"(steady in place {st:.0f} ns: {w / st:.2f}x)")
+for key, label in (("BM_boomrt_ecu_node_tick_tip_search", "search"), ("BM_boomrt_ecu_node_tick_tip_plan", "path-check")):
+    tip = med.get(key)
+    if tip and sc:
+        print(f"timed: a tip move's costliest {label} tick {tip:.0f} ns / steady on a copy {sc:.0f} ns = {tip / sc:.2f}x")
 ctx = data["context"]
 print(f"\n{ctx.get('num_cpus')} CPUs at {ctx.get('mhz_per_cpu')} MHz, {ctx.get('date')}")
 PY

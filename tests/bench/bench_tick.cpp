@@ -98,5 +98,22 @@ BENCHMARK(BM_boomrt_ecu_node_tick_worst)->UseManualTime();
 void BM_boomrt_ecu_node_tick_steady_on_copy(benchmark::State& state) { run_path_tick(state, "steady", 0); }
 BENCHMARK(BM_boomrt_ecu_node_tick_steady_on_copy)->UseManualTime();
 
+// A tip move's costliest ticks through the same harness: of its search (one step(1)
+// of the shape search on a tick without costlier paths) and of its path check (the
+// last unit: two samples, the path taken, TipStatus sent). The occurrences are the
+// costliest in instructions (scripts/bench.sh's path table prints them).
+constexpr int kTipSearchWorstOccurrence = 27;
+constexpr int kTipPlanWorstOccurrence = 12;
+
+void BM_boomrt_ecu_node_tick_tip_search(benchmark::State& state) {
+  run_path_tick(state, "tip_search", kTipSearchWorstOccurrence);
+}
+BENCHMARK(BM_boomrt_ecu_node_tick_tip_search)->UseManualTime();
+
+void BM_boomrt_ecu_node_tick_tip_plan(benchmark::State& state) {
+  run_path_tick(state, "tip_plan", kTipPlanWorstOccurrence);
+}
+BENCHMARK(BM_boomrt_ecu_node_tick_tip_plan)->UseManualTime();
+
 }  // namespace
 }  // namespace boomrt::bench

@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ecu_node_rig.hpp"
 
@@ -26,6 +27,10 @@ struct PathTickInput {
   bool set_point = false;  // a new set point (new sequence) to `target` in `move_time_s`
   std::array<double, 5> target{};
   double move_time_s = 0;
+  bool tip_set_point = false;  // a new TipSetPoint (new sequence) to `tip_target` in `tip_move_time_s`
+  std::array<double, 3> tip_target{};  // truck axes [m]
+  double tip_move_time_s = 0;
+  can::TipMode tip_mode = can::TipMode::kStable;
 };
 
 class EcuNodePathBench {
@@ -36,7 +41,7 @@ class EcuNodePathBench {
   static constexpr std::uint64_t kPeriodUs = EcuNodeRig::kPeriodUs;
   static constexpr std::uint64_t kTiltEveryTicks = EcuNodeRig::kTiltEveryTicks;
   static constexpr std::size_t kMaxFrames = Set::Positions::kSpec.frames + Set::Efforts::kSpec.frames +
-                                            Set::SetPoint::kSpec.frames + 1;
+                                            Set::SetPoint::kSpec.frames + Set::TipSetPoint::kSpec.frames + 1;
 
   // hold_until_weighed false: RUN tracks at once (the weighing hold is its own path).
   explicit EcuNodePathBench(bool hold_until_weighed) : rig_("EcuNodePathBench", 0.0, hold_until_weighed) {
@@ -46,6 +51,7 @@ class EcuNodePathBench {
   // The frames of tick k: encoded here, outside what a measurement counts.
   void prepare(std::uint64_t k, const PathTickInput& in) {
     count_ = 0;
+    tip_state_before_ = rig_.node.tip_move().report().state;
     if (in.positions) {
       can::JointPositions<double, kJoints> p;
       p.position_rad_or_m = pose_;
@@ -73,6 +79,17 @@ class EcuNodePathBench {
       set_point_counter_ = can::next_alive_counter(set_point_counter_);
       for (const can::Frame& x : f) frames_[count_++] = x;
     }
+    if (in.tip_set_point) {
+      can::TipSetPoint<double> tsp;
+      tsp.tip_truck_m = in.tip_target;
+      tsp.move_time_s = in.tip_move_time_s;
+      tsp.mode = in.tip_mode;
+      tsp.sequence = ++tip_sequence_;
+      std::array<can::Frame, Set::TipSetPoint::kSpec.frames> f{};
+      if (can::encode_all<Set::TipSetPoint>(tsp, tip_counter_, rig_.addressing, f) != can::EncodeStatus::kOk) std::abort();
+      tip_counter_ = can::next_alive_counter(tip_counter_);
+      for (const can::Frame& x : f) frames_[count_++] = x;
+    }
     if (in.tilt && k % kTiltEveryTicks == 0) frames_[count_++] = rig_.tilt_frame;
   }
 
@@ -90,6 +107,9 @@ class EcuNodePathBench {
 
   const Node& node() const { return rig_.node; }
   const Node::TxFrames& tx() const { return rig_.tx; }
+  // The tip move's state before the last tick (TipStatus goes out on a change of it;
+  // read by prepare(), outside what a measurement counts).
+  ecu::TipMoveState tip_state_before() const { return tip_state_before_; }
 
   static constexpr double kStartPose[kJoints] = {0.0, 0.26, 0.0, 0.0, 0.0};
 
@@ -102,10 +122,14 @@ class EcuNodePathBench {
   std::uint8_t efforts_counter_ = 0;
   std::uint8_t set_point_counter_ = 0;
   std::uint8_t sequence_ = 0;
+  std::uint8_t tip_counter_ = 0;
+  std::uint8_t tip_sequence_ = 0;
+  ecu::TipMoveState tip_state_before_ = ecu::TipMoveState::kIdle;
 };
 
 // One path: the schedule, the machine's weighing setting, and the tick that takes the
-// path (the occurrence-th tick after which `taken` holds).
+// path (the occurrence-th tick after which `taken` holds; `taken_by_bench`, when set,
+// instead of `taken`, for a path that needs more than the node after the tick).
 struct PathScenario {
   const char* name;
   const char* what;  // what selects the path
@@ -114,7 +138,46 @@ struct PathScenario {
   std::function<bool(const EcuNodePathBench::Node&)> taken;
   int occurrence;
   std::uint64_t ticks;  // the run's length
+  std::function<bool(const EcuNodePathBench&)> taken_by_bench = nullptr;
 };
+
+inline bool path_taken(const PathScenario& s, const EcuNodePathBench& b) {
+  return s.taken_by_bench ? s.taken_by_bench(b) : s.taken(b.node());
+}
+
+// Every tick of a scenario's run that takes its path, in order (a first, unmeasured run).
+inline std::vector<std::uint64_t> ticks_taking_path(const PathScenario& s) {
+  std::vector<std::uint64_t> ticks;
+  EcuNodePathBench probe(s.hold_until_weighed);
+  for (std::uint64_t k = 0; k < s.ticks; ++k) {
+    probe.prepare(k, s.schedule(k));
+    probe.tick(k);
+    probe.follow_reference();
+    if (path_taken(s, probe)) ticks.push_back(k);
+  }
+  return ticks;
+}
+
+// Runs a scenario with every tick that takes its path through `measured` (callgrind's
+// --dump-after on it writes one profile a tick: the costliest is the path's worst),
+// the others through `plain`. Returns those ticks.
+inline std::vector<std::uint64_t> run_path_each(const PathScenario& s, void (*measured)(EcuNodePathBench&, std::uint64_t)) {
+  const std::vector<std::uint64_t> chosen = ticks_taking_path(s);
+  EcuNodePathBench bench(s.hold_until_weighed);
+  std::size_t next = 0;
+  const std::uint64_t end = chosen.empty() ? 0 : chosen.back() + 1;
+  for (std::uint64_t k = 0; k < end; ++k) {
+    bench.prepare(k, s.schedule(k));
+    if (next < chosen.size() && chosen[next] == k) {
+      measured(bench, k);
+      ++next;
+    } else {
+      bench.tick(k);
+    }
+    bench.follow_reference();
+  }
+  return chosen;
+}
 
 // Runs a scenario: the ticks before the chosen one through `plain`, the chosen one
 // through `measured` (for callgrind's --toggle-collect), the rest through `plain`.
@@ -128,7 +191,7 @@ inline long run_path(const PathScenario& s, void (*measured)(EcuNodePathBench&, 
       probe.prepare(k, s.schedule(k));
       probe.tick(k);
       probe.follow_reference();
-      if (s.taken(probe.node()) && ++seen == s.occurrence) chosen = static_cast<long>(k);
+      if (path_taken(s, probe) && ++seen == s.occurrence) chosen = static_cast<long>(k);
     }
   }
   if (chosen < 0 || measured == nullptr) return chosen;

@@ -62,6 +62,27 @@ inline PathTickInput jumped(std::uint64_t k) {
   return in;
 }
 
+// A tip move (TipSetPoint, stable mode) at kSetPointTick: 5.5 m from the turntable's
+// axis at 0.3 rad, 6.5 m above the ground (the first of the tip-shape benchmark's
+// targets), in 4 s. Search, path check, the waypoints, the arrival: about 5 s.
+constexpr std::uint64_t kTipTicks = 7000;
+inline PathTickInput tip_moves(std::uint64_t k) {
+  PathTickInput in;
+  if (k == kSetPointTick) {
+    in.tip_set_point = true;
+    in.tip_target = {-1.2 + 5.5 * 0.955336489125606, 5.5 * 0.29552020666134, -1.05 + 6.5};
+    in.tip_move_time_s = 4.0;
+  }
+  return in;
+}
+
+// A unit of the tip move's search (the units up to its steps_total), or of its path
+// check (the units after): kTipWork, one request in the run.
+inline bool tip_unit(const Node& n, bool search) {
+  const auto units = static_cast<int>(n.tip_move().counters().units);
+  return (n.paths() & kTipWork) != 0U && (units <= n.tip_move().search().steps_total()) == search;
+}
+
 inline bool no_status(const Node& n) { return (n.paths() & (kTelemetry | kStatus)) == 0U; }
 
 inline bool state_is(const Node& n, control::SystemState s) { return n.output().fault.state == s; }
@@ -110,6 +131,15 @@ inline const std::vector<PathScenario>& path_scenarios() {
        [](const Node& n) { return n.output().fault.entered && state_is(n, SystemState::kFault); }, 1, 600},
       {"fault", "in FAULT (latched until a reset request)", false, jumped,
        [](const Node& n) { return state_is(n, SystemState::kFault) && no_status(n); }, 5, 600},
+      {"tip_search", "a tip move's search: one step(1) of the shape search (a tick without costlier paths)",
+       false, tip_moves, [](const Node& n) { return tip_unit(n, true); }, 1, kTipTicks},
+      {"tip_plan", "a tip move's path check: kSamplesPerUnit points (margin, clearance, tip)", false, tip_moves,
+       [](const Node& n) { return tip_unit(n, false); }, 1, kTipTicks},
+      {"tip_waypoint", "a tip move's waypoint enters the executive: a set point at rest", false, tip_moves,
+       [](const Node& n) { return (n.paths() & kSetPointAtRest) != 0U && n.tip_move().counters().waypoints_issued > 0; },
+       1, kTipTicks},
+      {"tip_status", "the tip move's state changed: TipStatus sent at once", false, tip_moves, nullptr, 1, kTipTicks,
+       [](const EcuNodePathBench& b) { return b.node().tip_move().report().state != b.tip_state_before(); }},
   };
   return all;
 }

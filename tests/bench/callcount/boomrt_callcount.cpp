@@ -6,6 +6,9 @@
 // tick that takes the path through measured_tick(), K-th occurrence (0: the
 // scenario's own); scripts/bench.sh counts that function alone
 // (callgrind --toggle-collect), which is the tick's cost. "path:list" prints the names.
+// path_each:NAME 0 passes every tick that takes the path through measured_tick():
+// with callgrind's --dump-after on it each tick is a dump of its own, in order, and
+// the costliest dump is the path's worst tick (scripts/bench.sh; it prints the ticks).
 // tip_shape_step_worst K passes every step(1) of K tip-shape searches through
 // measured_tip_step(); callgrind dumps each (--dump-after) and the costliest is the
 // worst step (scripts/bench.sh).
@@ -323,6 +326,23 @@ int run_path_entry(const char* name, long occurrence) {
   return 0;
 }
 
+int run_path_each_entry(const char* name) {
+  const PathScenario* found = find_path(name);
+  if (found == nullptr) {
+    std::fprintf(stderr, "boomrt-callcount: unknown path '%s'\n", name);
+    return 2;
+  }
+  const std::vector<std::uint64_t> ticks = run_path_each(*found, measured_tick);
+  if (ticks.empty()) {
+    std::fprintf(stderr, "boomrt-callcount: path '%s' not taken\n", name);
+    return 3;
+  }
+  std::printf("path %s: %zu ticks:", name, ticks.size());
+  for (const std::uint64_t k : ticks) std::printf(" %llu", static_cast<unsigned long long>(k));
+  std::printf("\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -339,6 +359,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (std::strncmp(argv[1], "path:", 5) == 0) return run_path_entry(argv[1] + 5, k);
+  if (std::strncmp(argv[1], "path_each:", 10) == 0) return run_path_each_entry(argv[1] + 10);
   boom_bench();  // set-up outside the counted difference
   tip_shape_bench();
   for (const Entry& e : kEntries) {
