@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "alloc_counter.hpp"
 #include "boomrt/ecu/ecu_node.hpp"
@@ -49,6 +50,7 @@ struct RigN {
   bool resyncing = false;  // after a link-down: a receiver may see its counter jump once
   std::uint8_t position_counter = 0;
   std::uint8_t set_point_counter = 0;
+  std::uint8_t tip_set_point_counter = 0;
   can::CommandMode actuator_mode = can::CommandMode::kDisabled;
   VecN<double, N> actuator_effort = VecN<double, N>::Zero();
   std::uint64_t commands_received = 0;
@@ -99,6 +101,20 @@ struct RigN {
     std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
     ASSERT_EQ(can::encode_all<typename Set::SetPoint>(sp, set_point_counter, addr, f), can::EncodeStatus::kOk);
     set_point_counter = can::next_alive_counter(set_point_counter);
+    for (const can::Frame& x : f) node.receive(x, now_us);
+  }
+
+  // The operator's tip set point (truck axes), as its three frames.
+  void send_tip_set_point(const Vec3<double>& tip_truck_m, double move_time_s, std::uint8_t sequence,
+                          can::TipMode mode = can::TipMode::kStable) {
+    can::TipSetPoint<double> tsp;
+    tsp.tip_truck_m = {tip_truck_m.x(), tip_truck_m.y(), tip_truck_m.z()};
+    tsp.move_time_s = move_time_s;
+    tsp.sequence = sequence;
+    tsp.mode = mode;
+    std::array<can::Frame, Set::TipSetPoint::kSpec.frames> f{};
+    ASSERT_EQ(can::encode_all<typename Set::TipSetPoint>(tsp, tip_set_point_counter, addr, f), can::EncodeStatus::kOk);
+    tip_set_point_counter = can::next_alive_counter(tip_set_point_counter);
     for (const can::Frame& x : f) node.receive(x, now_us);
   }
 
@@ -453,6 +469,176 @@ TEST(EcuNode, TwentyThousandClosedLoopTicksAllocateNothing) {
   EXPECT_EQ(allocations, 0U);
   EXPECT_EQ(rig.state(), control::SystemState::kRun);
   EXPECT_EQ(rig.node.counters().encode_errors, 0U);
+}
+
+// ---- Tip moves (TipSetPoint in, TipStatus out) ----
+
+// The bucket tip in truck axes for joint positions q.
+Vec3<double> tip_in_truck(const Model<double, 5>& boom, const VecN<double, 5>& q) {
+  Data<double, 5> data;
+  return boom.mount_position_m + boom.R_mount * tip_pose(boom, data, q).p0_m;
+}
+
+// 5.5 m from the turntable's axis at 0.3 rad off the truck's axis, 6.5 m above the
+// ground: reached with a level platform (the tip-shape benchmark's first target).
+Vec3<double> reachable_tip(const Rig& rig) {
+  return rig.boom.mount_position_m +
+         Vec3<double>(5.5 * std::cos(0.3), 5.5 * std::sin(0.3), -rig.truck.cg_height_m + 6.5 - rig.boom.mount_position_m.z());
+}
+
+// What the node's tip move does, seen on the bus and in its paths, tick by tick.
+struct TipWatch {
+  std::vector<can::TipState> states;  // each state TipStatus reported, in order, repeats dropped
+  can::TipStatus<double> last{};
+  int statuses = 0;
+  int unit_ticks = 0;         // ticks with kTipWork
+  int unit_ticks_costly = 0;  // ... that also took a costlier path (the allowance broken)
+  int costly_ticks_while_working = 0;  // searching or planning, a costlier path: no unit
+  ecu::TipMoveState before = ecu::TipMoveState::kIdle;  // after the tick before
+
+  void after_tick(Rig& rig) {
+    // The paths a tip unit must never share a tick with (ecu_node.hpp's allowance).
+    using namespace ecu::tick_path;
+    constexpr ecu::TickPaths kCostly = kSetPointAtRest | kReplanSearch | kTransition | kTruckSeeded |
+                                       kPayloadUpdate | kOverloadCheck | kTelemetry | kStatus | kPayloadReport;
+    const ecu::TickPaths p = rig.node.paths();
+    const bool unit = (p & kTipWork) != 0U;
+    unit_ticks += unit ? 1 : 0;
+    unit_ticks_costly += unit && (p & kCostly) != 0U ? 1 : 0;
+    const bool working = before == ecu::TipMoveState::kSearching || before == ecu::TipMoveState::kPlanning;
+    costly_ticks_while_working += working && (p & kCostly) != 0U ? 1 : 0;
+    before = rig.node.tip_move().report().state;
+    if (rig.boom_side.tip_status().poll(rig.now_us) == can::E2EStatus::kOk) {
+      ++statuses;
+      last = rig.boom_side.tip_status().value();
+      if (states.empty() || states.back() != last.state) states.push_back(last.state);
+    }
+  }
+};
+
+TEST(EcuNodeTip, ATipSetPointMovesTheTipToTheTargetAndTipStatusReportsEachState) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const Vec3<double> target = reachable_tip(rig);
+  TipWatch watch;
+  int k = 0;
+  for (; k < 15000 && rig.node.tip_move().report().state != ecu::TipMoveState::kArrived; ++k) {
+    if (k % 100 == 0) rig.send_tip_set_point(target, 4.0, 9);  // 10 Hz, one sequence
+    rig.tick();
+    watch.after_tick(rig);
+    ASSERT_NE(rig.node.tip_move().report().state, ecu::TipMoveState::kRefused)
+        << ecu::to_string(rig.node.tip_move().report().refusal);
+  }
+  ASSERT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kArrived) << k << " ticks";
+  const int arrived_after = k;
+  // Arrived is the reference's arrival: the boom lags it and settles over the next
+  // seconds (68 mm off 1 s later, 1.3 mm 3 s later, 0.1 mm 5 s later). 6 s more at
+  // the last waypoint, the operator's frames still coming.
+  const double tip_error_at_arrival_m = (tip_in_truck(rig.boom, rig.plant.q) - target).norm();
+  for (int j = 0; j < 6000; ++j, ++k) {
+    if (k % 100 == 0) rig.send_tip_set_point(target, 4.0, 9);
+    rig.tick();
+    watch.after_tick(rig);
+  }
+  EXPECT_EQ(rig.state(), control::SystemState::kRun);
+  EXPECT_EQ(rig.node.counters().tip_requests, 1U) << "repeats of one sequence are one request";
+  // TipStatus: at once on every change of state, the sequence echoed.
+  const std::vector<can::TipState> expected = {can::TipState::kSearching, can::TipState::kPlanning,
+                                               can::TipState::kMoving, can::TipState::kArrived};
+  EXPECT_EQ(watch.states, expected);
+  EXPECT_EQ(watch.last.sequence, 9);
+  EXPECT_EQ(watch.last.refusal, can::TipRefusal::kNone);
+  EXPECT_EQ(watch.last.segments_left, 0);
+  EXPECT_NE(watch.last.path, can::TipPath::kNone);
+  EXPECT_GT(watch.last.min_load_ratio, 0.0);
+  // The allowance: every unit of search and check on a tick without a costlier path,
+  // and the units the telemetry and status slots took the room of, deferred.
+  const std::uint32_t units = rig.node.tip_move().counters().units;
+  EXPECT_GT(units, static_cast<std::uint32_t>(rig.node.tip_move().search().steps_total()));
+  EXPECT_EQ(static_cast<std::uint32_t>(watch.unit_ticks), units) << "one unit a tick";
+  EXPECT_EQ(watch.unit_ticks_costly, 0);
+  EXPECT_GT(watch.costly_ticks_while_working, 0);
+  EXPECT_EQ(rig.node.counters().tip_units_deferred, static_cast<std::uint32_t>(watch.costly_ticks_while_working));
+  // The goal the search chose puts the tip on the target the node decoded (closed-form
+  // inverse), which is the one sent to the wire's resolution (1e-5 m an axis) ...
+  const VecN<double, 5> goal = rig.node.tip_move().report().q_goal;
+  const Vec3<double> decoded = rig.node.tip_move().report().tip_truck_m;
+  EXPECT_LT((decoded - target).cwiseAbs().maxCoeff(), 0.5e-5 + 1e-12);
+  EXPECT_LT((tip_in_truck(rig.boom, goal) - decoded).norm(), 1e-9);
+  EXPECT_LT((rig.node.executive().reference_target() - goal).cwiseAbs().maxCoeff(), 1e-12);
+  // ... and the boom is there. Settled, the joints rest within a step or two of the
+  // encoders (1e-5 rad or m) of the goal (1.4e-5 measured); the revolute joints are up
+  // to about 8 m from the tip, where 1e-5 rad is 0.08 mm. The tip is 0.038 mm off
+  // (6 s after the arrival); 0.2 mm allows 2.5 such steps, about 5 times the measured.
+  const double tip_error_m = (tip_in_truck(rig.boom, rig.plant.q) - target).norm();
+  std::printf("tip move: arrived after %d ticks (%u units), the tip %.3g m from the target then, %.3g m 6 s later "
+              "(joints %.3g from the goal)\n",
+              arrived_after, units, tip_error_at_arrival_m, tip_error_m, (rig.plant.q - goal).cwiseAbs().maxCoeff());
+  EXPECT_LT((rig.plant.q - goal).cwiseAbs().maxCoeff(), 5e-5) << (rig.plant.q - goal).transpose();
+  EXPECT_LT(tip_error_m, 2e-4);
+}
+
+TEST(EcuNodeTip, ATargetOutOfReachIsRefusedAsOutOfReach) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const Vec3<double> far = rig.boom.mount_position_m + Vec3<double>(25.0, 0.0, 4.0);
+  TipWatch watch;
+  for (int k = 0; k < 1000; ++k) {
+    if (k % 100 == 0) rig.send_tip_set_point(far, 4.0, 3);
+    rig.tick();
+    watch.after_tick(rig);
+  }
+  EXPECT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kRefused);
+  const std::vector<can::TipState> expected = {can::TipState::kSearching, can::TipState::kRefused};
+  EXPECT_EQ(watch.states, expected);
+  EXPECT_EQ(watch.last.refusal, can::TipRefusal::kOutOfReach);
+  EXPECT_EQ(watch.last.sequence, 3);
+  EXPECT_EQ(rig.node.tip_move().counters().waypoints_issued, 0U);
+  EXPECT_EQ(rig.node.output().counters.set_points_accepted, 0U) << "the boom stays where it was";
+  EXPECT_EQ(watch.unit_ticks_costly, 0);
+}
+
+TEST(EcuNodeTip, ASetPointMidMoveSupersedesTheTipMove) {
+  Rig rig;
+  rig.plant.q = pose(0, 0.261799, 0, 0, 0);
+  rig.run_until_running();
+  const Vec3<double> target = reachable_tip(rig);
+  TipWatch watch;
+  int k = 0;
+  for (; k < 5000 && rig.node.tip_move().counters().waypoints_issued == 0; ++k) {
+    if (k % 100 == 0) rig.send_tip_set_point(target, 4.0, 1);
+    rig.tick();
+    watch.after_tick(rig);
+  }
+  ASSERT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kMoving);
+  for (int j = 0; j < 500; ++j, ++k) {  // half a second into the move
+    if (k % 100 == 0) rig.send_tip_set_point(target, 4.0, 1);
+    rig.tick();
+    watch.after_tick(rig);
+  }
+  ASSERT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kMoving);
+  const VecN<double, 5> joint_target = pose(0.2, 0.4, 0.2, 0.1, -0.1);
+  for (int j = 0; j < 6000; ++j, ++k) {
+    if (k % 100 == 0) {
+      rig.send_tip_set_point(target, 4.0, 1);  // the operator's tip frames still come, the same sequence
+      rig.send_set_point(joint_target, 3.0, 5);
+    }
+    rig.tick();
+    watch.after_tick(rig);
+  }
+  EXPECT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kRefused);
+  EXPECT_EQ(watch.last.state, can::TipState::kRefused);
+  EXPECT_EQ(watch.last.refusal, can::TipRefusal::kSuperseded);
+  const std::vector<can::TipState> expected = {can::TipState::kSearching, can::TipState::kPlanning,
+                                               can::TipState::kMoving, can::TipState::kRefused};
+  EXPECT_EQ(watch.states, expected);
+  EXPECT_EQ(rig.node.counters().tip_requests, 1U);
+  // The joint set point took over: no waypoint after it, the boom at its target.
+  EXPECT_EQ(rig.node.tip_move().counters().waypoints_issued, 1U);
+  EXPECT_LT((rig.plant.q - joint_target).cwiseAbs().maxCoeff(), 0.002) << rig.plant.q.transpose();
+  EXPECT_EQ(watch.unit_ticks_costly, 0);
 }
 
 // ---- The chassis tilt sensor (SSI2) ----
