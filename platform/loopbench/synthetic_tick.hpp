@@ -73,6 +73,11 @@ class SyntheticTick final : public platform::Tick {
     return compute_by_path_[static_cast<std::size_t>(c)];
   }
   const Node& node() const noexcept { return node_; }
+  // A tip move on the ECU node, as an operator's TipSetPoint starts one (the next tick
+  // starts it; the workload's next new SetPoint target supersedes it).
+  void request_tip(ecu::TipMoveMode mode, const Vec3<double>& tip_truck_m, double move_time_s) noexcept {
+    node_.request_tip(mode, tip_truck_m, move_time_s);
+  }
   // The ECU's bus node (after a successful init()).
   const hal::InProcessNode& ecu_port() const noexcept { return *ecu_; }
   // Keeps the optimiser from discarding the dynamics: a sum over every output.

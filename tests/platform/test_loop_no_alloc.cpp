@@ -3,6 +3,7 @@
 // (the ECU node: CAN decode and E2E, the executive, encode -> in-process bus -> back).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -103,6 +104,47 @@ TEST(LoopNoAllocation, TwentyThousandSyntheticTicks) {
   EXPECT_EQ(k.wrench_mismatches, 0U);
   EXPECT_EQ(k.send_failures, 0U);
   EXPECT_EQ(degraded_ticks, 0U);
+}
+
+// A tip move in the loop (the steady workload, whose set point stays at rest for the
+// first 5 s): asked for 1 s in, it searches, checks its path and issues its waypoint
+// within the next 3.9 s, and no tick of it allocates.
+TEST(LoopNoAllocation, ATipMoveSearchesPlansAndMovesWithoutAllocating) {
+  const config::MachineConfig<5> machine = test::default_machine();
+  auto tick = std::make_unique<loopbench::SyntheticTick>();
+  std::string error;
+  ASSERT_TRUE(tick->init(machine, 1e-3, error, loopbench::Workload::kSteady)) << error;
+  test::FakeTimeSource time;
+  LoopConfig before;
+  before.max_ticks = 1000;
+  LoopConfig after;
+  after.max_ticks = 3900;
+  PeriodicLoop first(time, before);
+  PeriodicLoop second(time, after);
+  std::atomic<bool> stop{false};
+  std::size_t allocations = 0;
+  {
+    test::AllocationScope scope;
+    EXPECT_EQ(first.run(*tick, stop), LoopExit::kTickLimit);
+    ASSERT_EQ(tick->node().output().fault.state, control::SystemState::kRun);
+    // 5.5 m from the turntable's axis, 6.5 m above the ground, in 2 s.
+    const Vec3<double> mount = machine.boom.mount.position_m;
+    const Vec3<double> target(mount.x() + 5.5 * std::cos(0.3), mount.y() + 5.5 * std::sin(0.3),
+                              6.5 - machine.truck.cg_height_m);
+    tick->request_tip(ecu::TipMoveMode::kStable, target, 2.0);
+    EXPECT_EQ(second.run(*tick, stop), LoopExit::kTickLimit);
+    allocations = scope.allocations();
+  }
+  EXPECT_EQ(allocations, 0U);
+  const ecu::TipMove<double, 5>& move = tick->node().tip_move();
+  // Its waypoint under way (the sensor's trajectory is the workload's own, not the
+  // reference: the loop's allocations are the point here, not the arrival).
+  EXPECT_TRUE(move.report().state == ecu::TipMoveState::kMoving || move.report().state == ecu::TipMoveState::kArrived)
+      << ecu::to_string(move.report().state) << " " << ecu::to_string(move.report().refusal);
+  EXPECT_GT(move.counters().units, static_cast<std::uint32_t>(move.search().steps_total()));
+  EXPECT_GE(move.counters().waypoints_issued, 1U);
+  EXPECT_GT(tick->compute_by_path(ecu::TickPathClass::kTip).count(), 0U);
+  EXPECT_EQ(tick->node().output().fault.state, control::SystemState::kRun);
 }
 
 // The mixed workload (set points mid-move, samples withheld) takes the costly paths
