@@ -44,6 +44,38 @@ bool same(const StabilityMeasures<S>& a, const StabilityMeasures<S>& b) {
          a.force_angle_rad == b.force_angle_rad && a.critical_edge == b.critical_edge &&
          a.tip_over == b.tip_over;
 }
+template <typename S>
+bool same(const EnvelopeStatus<S>& a, const EnvelopeStatus<S>& b) {
+  return a.reason == b.reason && a.set_point_refused == b.set_point_refused &&
+         a.set_point_sequence == b.set_point_sequence && a.velocity_scale == b.velocity_scale &&
+         a.margin_m == b.margin_m && a.margin_predicted_m == b.margin_predicted_m;
+}
+template <typename S>
+bool same(const PayloadEstimate<S>& a, const PayloadEstimate<S>& b) {
+  return a.valid == b.valid && a.overload == b.overload && a.source == b.source && a.mass_kg == b.mass_kg &&
+         a.mass_sigma_kg == b.mass_sigma_kg && a.believed_mass_kg == b.believed_mass_kg;
+}
+template <typename S, int N>
+bool same(const SetPoint<S, N>& a, const SetPoint<S, N>& b) {
+  return a.position_rad_or_m == b.position_rad_or_m && a.move_time_s == b.move_time_s && a.sequence == b.sequence &&
+         a.reset_request == b.reset_request;
+}
+template <typename S, int N>
+bool same(const JointEfforts<S, N>& a, const JointEfforts<S, N>& b) {
+  return a.effort_Nm_or_N == b.effort_Nm_or_N;
+}
+template <typename S>
+bool same(const TipSetPoint<S>& a, const TipSetPoint<S>& b) {
+  return a.tip_truck_m == b.tip_truck_m && a.move_time_s == b.move_time_s && a.sequence == b.sequence &&
+         a.mode == b.mode;
+}
+template <typename S>
+bool same(const TipStatus<S>& a, const TipStatus<S>& b) {
+  return a.sequence == b.sequence && a.mode == b.mode && a.state == b.state && a.refusal == b.refusal &&
+         a.path == b.path && a.path_meets_warning == b.path_meets_warning && a.segments_left == b.segments_left &&
+         a.min_load_ratio == b.min_load_ratio && a.naive_min_load_ratio == b.naive_min_load_ratio &&
+         a.cop_margin_m == b.cop_margin_m && a.path_min_margin_m == b.path_min_margin_m;
+}
 bool same(const ControllerStatus& a, const ControllerStatus& b) {
   return a.mode == b.mode && a.fault_code == b.fault_code && a.overrun_count == b.overrun_count;
 }
@@ -80,6 +112,12 @@ void check_all_decoders(const Frame& f, const CanAddressing& a) {
   check_fixed_point<typename Set::Wheels>(f, a);
   check_fixed_point<typename Set::Wrench>(f, a);
   check_fixed_point<typename Set::Stability>(f, a);
+  check_fixed_point<typename Set::Envelope>(f, a);
+  check_fixed_point<typename Set::Payload>(f, a);
+  check_fixed_point<typename Set::SetPoint>(f, a);
+  check_fixed_point<typename Set::Efforts>(f, a);
+  check_fixed_point<typename Set::TipSetPoint>(f, a);
+  check_fixed_point<typename Set::TipStatus>(f, a);
 }
 
 std::uint64_t class_sum(const E2ECounters& c) {
@@ -129,6 +167,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       rx5.joint_positions().poll(now_us);
       rx5.joint_commands().poll(now_us);
       rx4.stability().poll(now_us);
+      rx5.set_point().poll(now_us);
+      rx5.joint_efforts().poll(now_us);
+      rx5.tip_set_point().poll(now_us);
+      rx4.tip_status().poll(now_us);
+      rx4.envelope_status().poll(now_us);
       single.poll(now_us);
     }
   }
