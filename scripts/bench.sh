@@ -15,7 +15,7 @@ cd "$root"
 scripts/install-deps.sh host >&2
 [ -f build/release/CMakeCache.txt ] || cmake --preset release >/dev/null
 cmake --build --preset release --target boomrt-bench boomrt-callcount -j "$(nproc)" >/dev/null
-filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick|boomrt_ecu_node_tick_worst|boomrt_ecu_node_tick_steady_on_copy|boomrt_ecu_node_tick_tip_search|boomrt_ecu_node_tick_tip_plan)$}"
+filter="${1:-BM_(boomrt_rnea|boomrt_mass_matrix|boomrt_forward_dynamics|kdl_rnea|boomrt_tick|boomrt_ecu_node_tick|boomrt_ecu_node_tick_worst|boomrt_ecu_node_tick_steady_on_copy|boomrt_ecu_node_tick_tip_search|boomrt_ecu_node_tick_tip_plan)(/manual_time)?$}"
 json="$(mktemp)"
 trap 'rm -f "$json"' EXIT
 build/release/tests/bench/boomrt-bench --benchmark_filter="$filter" --benchmark_repetitions=5 \
