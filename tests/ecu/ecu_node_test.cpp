@@ -98,9 +98,15 @@ struct RigN {
     sp.move_time_s = move_time_s;
     sp.sequence = sequence;
     sp.reset_request = reset;
-    std::array<can::Frame, Set::SetPoint::kSpec.frames> f{};
-    ASSERT_EQ(can::encode_all<typename Set::SetPoint>(sp, set_point_counter, addr, f), can::EncodeStatus::kOk);
-    set_point_counter = can::next_alive_counter(set_point_counter);
+    send_sample<typename Set::SetPoint>(sp, set_point_counter);
+  }
+
+  // One sample of M from an operator's node, every frame with one alive counter.
+  template <class M>
+  void send_sample(const typename M::Value& v, std::uint8_t& counter) {
+    std::array<can::Frame, M::kSpec.frames> f{};
+    ASSERT_EQ(can::encode_all<M>(v, counter, addr, f), can::EncodeStatus::kOk);
+    counter = can::next_alive_counter(counter);
     for (const can::Frame& x : f) node.receive(x, now_us);
   }
 
@@ -112,10 +118,7 @@ struct RigN {
     tsp.move_time_s = move_time_s;
     tsp.sequence = sequence;
     tsp.mode = mode;
-    std::array<can::Frame, Set::TipSetPoint::kSpec.frames> f{};
-    ASSERT_EQ(can::encode_all<typename Set::TipSetPoint>(tsp, tip_set_point_counter, addr, f), can::EncodeStatus::kOk);
-    tip_set_point_counter = can::next_alive_counter(tip_set_point_counter);
-    for (const can::Frame& x : f) node.receive(x, now_us);
+    send_sample<typename Set::TipSetPoint>(tsp, tip_set_point_counter);
   }
 
   // The tilt sensor's frame for this slot (SAE J670 on the wire: pitch nose up).

@@ -2,6 +2,7 @@
 // (every message, counter sequences with a wrap, a lost and a repeated frame, a
 // few foreign frames), one file per scenario, into the directory given.
 // usage: make_seed_corpus DIR
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ struct Writer {
     if (fp == nullptr) return false;
     const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), fp) == bytes.size();
     return std::fclose(fp) == 0 && ok;
+  }
+  // Every frame of one sample of M, 10 us apart.
+  template <class M>
+  void add_sample(const typename M::Value& v, const CanAddressing& a) {
+    std::array<Frame, M::kSpec.frames> f{};
+    encode_all<M>(v, 0, a, f);
+    for (const Frame& x : f) add(x, 10);
   }
 };
 
@@ -102,28 +110,19 @@ int main(int argc, char** argv) {
   // The operator's set points, the boom's efforts and the ECU's envelope, payload and
   // tip reports: one sample of each, every frame.
   Writer more;
-  auto add_all = [&more](const auto& frames) {
-    for (const Frame& x : frames) more.add(x, 10);
-  };
   SetPoint<double, 5> sp;
   sp.position_rad_or_m = {0.5, 0.4, 0.2, 0.3, -0.2};
   sp.move_time_s = 3.0;
   sp.sequence = 7;
-  std::array<Frame, Set::SetPoint::kSpec.frames> fsp;
-  encode_all<Set::SetPoint>(sp, 0, a, fsp);
-  add_all(fsp);
+  more.add_sample<Set::SetPoint>(sp, a);
   JointEfforts<double, 5> je;
   je.effort_Nm_or_N = {120.0, -35000.0, 9000.0, 800.0, -40.0};
-  std::array<Frame, Set::Efforts::kSpec.frames> fje;
-  encode_all<Set::Efforts>(je, 0, a, fje);
-  add_all(fje);
+  more.add_sample<Set::Efforts>(je, a);
   TipSetPoint<double> tsp;
   tsp.tip_truck_m = {4.05, 1.63, 5.45};
   tsp.move_time_s = 4.0;
   tsp.sequence = 9;
-  std::array<Frame, Set::TipSetPoint::kSpec.frames> ftsp;
-  encode_all<Set::TipSetPoint>(tsp, 0, a, ftsp);
-  add_all(ftsp);
+  more.add_sample<Set::TipSetPoint>(tsp, a);
   TipStatus<double> ts;
   ts.sequence = 9;
   ts.state = TipState::kMoving;
@@ -134,25 +133,19 @@ int main(int argc, char** argv) {
   ts.naive_min_load_ratio = 0.29;
   ts.cop_margin_m = 0.42;
   ts.path_min_margin_m = 0.38;
-  std::array<Frame, Set::TipStatus::kSpec.frames> fts;
-  encode_all<Set::TipStatus>(ts, 0, a, fts);
-  add_all(fts);
+  more.add_sample<Set::TipStatus>(ts, a);
   EnvelopeStatus<double> es;
   es.set_point_sequence = 7;
   es.velocity_scale = 0.8;
   es.margin_m = 0.35;
   es.margin_predicted_m = 0.3;
-  std::array<Frame, Set::Envelope::kSpec.frames> fes;
-  encode_all<Set::Envelope>(es, 0, a, fes);
-  add_all(fes);
+  more.add_sample<Set::Envelope>(es, a);
   PayloadEstimate<double> pe;
   pe.valid = true;
   pe.mass_kg = 150.0;
   pe.mass_sigma_kg = 4.0;
   pe.believed_mass_kg = 159.0;
-  std::array<Frame, Set::Payload::kSpec.frames> fpe;
-  encode_all<Set::Payload>(pe, 0, a, fpe);
-  add_all(fpe);
+  more.add_sample<Set::Payload>(pe, a);
   save(more, "operator_and_reports");
 
   // Foreign traffic around one valid frame, and a timeout gap.
