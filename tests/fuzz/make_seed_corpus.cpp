@@ -2,6 +2,7 @@
 // (every message, counter sequences with a wrap, a lost and a repeated frame, a
 // few foreign frames), one file per scenario, into the directory given.
 // usage: make_seed_corpus DIR
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ struct Writer {
     if (fp == nullptr) return false;
     const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), fp) == bytes.size();
     return std::fclose(fp) == 0 && ok;
+  }
+  // Every frame of one sample of M, 10 us apart.
+  template <class M>
+  void add_sample(const typename M::Value& v, const CanAddressing& a) {
+    std::array<Frame, M::kSpec.frames> f{};
+    encode_all<M>(v, 0, a, f);
+    for (const Frame& x : f) add(x, 10);
   }
 };
 
@@ -98,6 +106,47 @@ int main(int argc, char** argv) {
   f.data[1] = static_cast<std::uint8_t>(f.data[1] | 0x0F);
   each.add(f, 10, true);  // counter 15 under a valid CRC
   save(each, "every_message");
+
+  // The operator's set points, the boom's efforts and the ECU's envelope, payload and
+  // tip reports: one sample of each, every frame.
+  Writer more;
+  SetPoint<double, 5> sp;
+  sp.position_rad_or_m = {0.5, 0.4, 0.2, 0.3, -0.2};
+  sp.move_time_s = 3.0;
+  sp.sequence = 7;
+  more.add_sample<Set::SetPoint>(sp, a);
+  JointEfforts<double, 5> je;
+  je.effort_Nm_or_N = {120.0, -35000.0, 9000.0, 800.0, -40.0};
+  more.add_sample<Set::Efforts>(je, a);
+  TipSetPoint<double> tsp;
+  tsp.tip_truck_m = {4.05, 1.63, 5.45};
+  tsp.move_time_s = 4.0;
+  tsp.sequence = 9;
+  more.add_sample<Set::TipSetPoint>(tsp, a);
+  TipStatus<double> ts;
+  ts.sequence = 9;
+  ts.state = TipState::kMoving;
+  ts.path = TipPath::kDirect;
+  ts.path_meets_warning = true;
+  ts.segments_left = 1;
+  ts.min_load_ratio = 0.31;
+  ts.naive_min_load_ratio = 0.29;
+  ts.cop_margin_m = 0.42;
+  ts.path_min_margin_m = 0.38;
+  more.add_sample<Set::TipStatus>(ts, a);
+  EnvelopeStatus<double> es;
+  es.set_point_sequence = 7;
+  es.velocity_scale = 0.8;
+  es.margin_m = 0.35;
+  es.margin_predicted_m = 0.3;
+  more.add_sample<Set::Envelope>(es, a);
+  PayloadEstimate<double> pe;
+  pe.valid = true;
+  pe.mass_kg = 150.0;
+  pe.mass_sigma_kg = 4.0;
+  pe.believed_mass_kg = 159.0;
+  more.add_sample<Set::Payload>(pe, a);
+  save(more, "operator_and_reports");
 
   // Foreign traffic around one valid frame, and a timeout gap.
   Writer foreign;
