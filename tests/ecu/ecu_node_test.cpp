@@ -508,7 +508,11 @@ struct TipWatch {
     const bool unit = (p & kTipWork) != 0U;
     unit_ticks += unit ? 1 : 0;
     unit_ticks_costly += unit && (p & kCostly) != 0U ? 1 : 0;
-    const bool working = before == ecu::TipMoveState::kSearching || before == ecu::TipMoveState::kPlanning;
+    // Working: searching or planning since the tick before, or asked on this one (a
+    // request waits for a tick with room too).
+    const ecu::TipMoveState now = rig.node.tip_move().report().state;
+    const bool working = before == ecu::TipMoveState::kSearching || before == ecu::TipMoveState::kPlanning ||
+                         (before == ecu::TipMoveState::kIdle && now != ecu::TipMoveState::kIdle);
     costly_ticks_while_working += working && (p & kCostly) != 0U ? 1 : 0;
     before = rig.node.tip_move().report().state;
     if (rig.boom_side.tip_status().poll(rig.now_us) == can::E2EStatus::kOk) {
@@ -535,9 +539,9 @@ TEST(EcuNodeTip, ATipSetPointMovesTheTipToTheTargetAndTipStatusReportsEachState)
   }
   ASSERT_EQ(rig.node.tip_move().report().state, ecu::TipMoveState::kArrived) << k << " ticks";
   const int arrived_after = k;
-  // Arrived is the reference's arrival: the boom lags it and settles over the next
-  // seconds (68 mm off 1 s later, 1.3 mm 3 s later, 0.1 mm 5 s later). 6 s more at
-  // the last waypoint, the operator's frames still coming.
+  // Arrived: the reference at the goal and every joint slower than settled_rate; the
+  // tip is then about 3 cm off and settles over the next seconds. 6 s more at the last
+  // waypoint, the operator's frames still coming.
   const double tip_error_at_arrival_m = (tip_in_truck(rig.boom, rig.plant.q) - target).norm();
   for (int j = 0; j < 6000; ++j, ++k) {
     if (k % 100 == 0) rig.send_tip_set_point(target, 4.0, 9);

@@ -325,6 +325,7 @@ class EcuNode {
     TipMoveTick<S, N> t;
     t.believed_boom = &executive_.believed_model();
     t.q_estimate = out_.estimate.q;
+    t.qd_estimate = out_.estimate.qd;
     t.q_target = executive_.reference_target();
     t.reference_arrived = out_.reference.arrived;
     t.state = out_.fault.state;

@@ -64,6 +64,7 @@ struct TipMoveConfig {
   truck::TipShapeConfig<S> shape{};  // platform angle, clearance, the envelope's warning margin
   S hold_tolerance_m = S(0.002);     // rebalance: the tip's largest deviation along a chord
   S sample_step = S(0.05);           // a path's margin is checked every 0.05 rad (or m) of travel
+  S settled_rate = S(0.005);         // arrived: the reference at the goal, every joint slower than this [rad/s or m/s]
 };
 
 template <typename S, int N>
@@ -97,6 +98,7 @@ template <typename S, int N>
 struct TipMoveTick {
   const Model<S, N>* believed_boom = nullptr;  // the boom with the payload believed now
   VecN<S, N> q_estimate = VecN<S, N>::Zero();
+  VecN<S, N> qd_estimate = VecN<S, N>::Zero();
   VecN<S, N> q_target = VecN<S, N>::Zero();  // where the reference comes to rest
   bool reference_arrived = true;
   control::SystemState state = control::SystemState::kInit;

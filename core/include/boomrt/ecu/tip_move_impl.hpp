@@ -135,6 +135,11 @@ void TipMove<S, N, K>::request(TipMoveMode mode, const Vec3<S>& tip_truck_m, S m
   move_time_s_ = move_time_s;
   pending_ = true;
   ++counters_.requests;
+  // Searching from now on, as the status reports it; started on a tick with room.
+  report_ = TipMoveReport<S, N>{};
+  report_.mode = mode;
+  report_.tip_truck_m = tip_truck_m;
+  report_.state = TipMoveState::kSearching;
 }
 
 template <typename S, int N, int K>
@@ -182,7 +187,10 @@ void TipMove<S, N, K>::start(const TipMoveTick<S, N>& t) {
 
 template <typename S, int N, int K>
 bool TipMove<S, N, K>::step(const TipMoveTick<S, N>& t, VecN<S, N>& set_point, S& move_time_s) {
+  // A request starts on a tick with room, like every unit (its start copies the boom
+  // and begins the search).
   if (pending_) {
+    if (!t.may_work) return false;
     pending_ = false;
     start(t);
     return false;
@@ -220,6 +228,8 @@ bool TipMove<S, N, K>::step(const TipMoveTick<S, N>& t, VecN<S, N>& set_point, S
       }
       // HOLD: the executive resumes the segment when back in RUN.
       if (t.state != control::SystemState::kRun || !t.reference_arrived) return false;
+      // Arrived: the reference at the goal and the boom come to rest on it.
+      if (segment_ >= waypoints_ && !(t.qd_estimate.cwiseAbs().maxCoeff() <= config_.settled_rate)) return false;
       if (segment_ >= waypoints_) {
         report_.state = TipMoveState::kArrived;
         report_.segments_left = 0;
@@ -478,7 +488,6 @@ void TipMove<S, N, K>::check_unit() {
   }
   if (segment_ < waypoints_) return;
   if (kind_ == TipMovePath::kAlongFamily) {
-    // One path only: it must hold the tip and clear the ground.
     // One path only: it must hold the tip (else denser, while it may) and clear the ground.
     const bool holds = path_deviation_ <= config_.hold_tolerance_m;
     if (!holds && path_clear_ && family_count_ < kMaxWaypoints) {
