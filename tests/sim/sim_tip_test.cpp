@@ -3,17 +3,16 @@
 // TipStatus comes back, and run.csv's own columns (the tip the plant's joints reach,
 // the wheel loads) show where the tip went and how the truck stands.
 //
-// The bounds are what the closed loop gives with the machine file's PD+gravity law
-// plus margin (measured on this build, x86-64 release):
-//   tip error at the end: stable 3.6 mm, nearest 6.5 mm, rebalance's nearest move
-//   1.5 mm, the rebalanced tip 2.4 mm from where it was held (the tip wanders a few mm
-//   at rest as the payload estimate, and with it the gravity compensation, moves);
-//   rebalance: the tip's largest deviation during the move 8.0 mm (the design goal is
-//   5 mm; the reference holds the tip within 2 mm along its chords, the rest is the
-//   PD+gravity law's tracking error as each waypoint starts and stops);
-//   the truck's min wheel-load ratio over the last second: stable 0.679, nearest 0.630
-//   (its least-loaded wheel 7,827 N vs 7,258 N);
-//   rebalance 0.649 -> 0.665 (7,480 N -> 7,665 N) over the second before and the last.
+// The bounds are what the closed loop gives plus margin (measured on this build,
+// x86-64 release): the reach scenarios with the machine file's PD+gravity law, the
+// rebalance with computed torque (under PD+gravity the static sag differs along the
+// family, and the tip with it, by up to 10 mm):
+//   tip error at the end: stable 2.5 mm, nearest 7.9 mm, rebalance's nearest move
+//   1.0 mm, the rebalanced tip 2.2 mm from where it was held;
+//   rebalance: the tip's largest deviation from the request to the end 3.7 mm, within
+//   the 5 mm it is to be held to (the reference holds it within 2 mm along its chords);
+//   the truck's min wheel-load ratio over the last second: stable 0.679, nearest 0.629;
+//   rebalance 0.650 -> 0.667 over the second before and the last.
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -35,7 +34,7 @@ using boomrt::test::unique_temp;
 using boomrt::test::write_temp;
 
 constexpr double kTipErrorBound_m = 0.015;    // at the end of a move (worst seen 6.5 mm)
-constexpr double kHoldDeviationBound_m = 0.012;  // rebalance, during the move (seen 8.0 mm)
+constexpr double kHoldDeviationBound_m = 0.005;  // rebalance, request to end (seen 3.7 mm)
 const double kTarget_m[3] = {-1.2, 5.0, 7.0};  // the built-ins' target (scenario.cpp)
 
 // run.csv as columns by name.

@@ -152,8 +152,12 @@ bool builtin_scenario(const std::string& name, const Model<double, N>& boom, Sce
                               kSideTarget_m});
     out.duration_s = 14;
     if (rebalance) {
-      out.set_points.push_back({10.0, {}, kTipMoveTime_s, SetPointKind::kRebalance, {}});
-      out.duration_s = 20;
+      // At 16 s, the boom settled on the nearest shape. With the computed-torque law:
+      // under PD+gravity the static sag differs along the family, and the tip with it,
+      // by up to 10 mm (docs/sim.md), twice the 5 mm the rebalance holds it to.
+      out.set_points.push_back({16.0, {}, kTipMoveTime_s, SetPointKind::kRebalance, {}});
+      out.duration_s = 26;
+      out.controller = std::string("computed-torque");
     }
   } else {
     std::string list;
