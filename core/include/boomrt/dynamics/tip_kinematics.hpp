@@ -74,6 +74,9 @@ template <typename S, int N>
 class TipChain {
  public:
   TipChainError configure(const Model<S, N>& model);
+  // Points the chain at another copy of the same boom (a copied owner's own): the
+  // geometry taken at configure() stands.
+  void rebind(const Model<S, N>& model) { model_ = &model; }
   TipChainError error() const { return error_; }
   bool has_free_joint() const { return prismatic_ >= 0; }
   int free_joint() const { return prismatic_; }  // the telescope's index, -1 without one

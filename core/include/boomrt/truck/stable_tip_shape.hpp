@@ -165,7 +165,10 @@ class StableTipShape {
   S ground_z_truck_m() const { return ground_z_m_; }
   // Points the search at another copy of its boom (a copied owner's own): same
   // chain, state kept.
-  void rebind(const Model<S, N>& boom) { boom_ = &boom; }
+  void rebind(const Model<S, N>& boom) {
+    boom_ = &boom;
+    chain_.rebind(boom);
+  }
 
  private:
   void run_unit(int u);
