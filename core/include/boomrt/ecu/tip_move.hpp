@@ -160,7 +160,7 @@ class TipMove {
   void take(bool best);
   int points_in(const VecN<S, N>& a, const VecN<S, N>& b) const;
   void sample(const VecN<S, N>& q, S& margin, S& clearance, S& deviation);
-  Vec3<S> tip_truck(const VecN<S, N>& q);
+  Vec3<S> tip_truck(const VecN<S, N>& q) const;
 
   const truck::TruckModel<S>* truck_ = nullptr;
   TipMoveConfig<S> config_{};

@@ -156,10 +156,13 @@ void TipMove<S, N, K>::refuse(TipMoveRefusal why) {
   ++counters_.refused;
 }
 
+// Where q puts the tip, truck axes: the search's own forward kinematics (its boom is
+// model_).
 template <typename S, int N, int K>
-Vec3<S> TipMove<S, N, K>::tip_truck(const VecN<S, N>& q) {
-  const TipPose<S> pose = tip_pose(model_, data_, q);
-  return model_.mount_position_m + model_.R_mount * pose.p0_m;
+Vec3<S> TipMove<S, N, K>::tip_truck(const VecN<S, N>& q) const {
+  Vec3<S> tip;
+  (void)search_.clearance_of(q, tip);
+  return tip;
 }
 
 template <typename S, int N, int K>
@@ -319,28 +322,24 @@ bool TipMove<S, N, K>::choose_rebalance_goal() {
   // The run's ends, bisected: the boundary slots of branch b when they border it.
   const S run_lo = (scan(first).feasible ? scan(first).extension_m : d_now) - spacing;
   const S run_hi = (scan(last).feasible ? scan(last).extension_m : d_now) + spacing;
+  // The search's rule over these candidates: the best of those at or above the
+  // warning level, else the best of all.
   const int scan_count = K * kBranches;
-  const truck::TipShape<S, N>* best = nullptr;
-  bool warned = false;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (int k = 0; k < scan_count + Shape::kBoundarySlots; ++k) {
-      const bool in_scan = k < scan_count;
-      if (in_scan ? (k % kBranches != b || k / kBranches < first || k / kBranches > last)
-                  : ((k - scan_count) / 2 != b)) {
-        continue;
-      }
-      const truck::TipShape<S, N>& c = search_.candidate(k);
-      if (!c.feasible || c.extension_m < run_lo || c.extension_m > run_hi) continue;
-      if (pass == 0) {
-        warned = warned || c.cop_margin_m >= config_.shape.warning_margin_m;
-        continue;
-      }
-      if (warned && !(c.cop_margin_m >= config_.shape.warning_margin_m)) continue;
-      const bool better = best == nullptr || c.min_load_ratio > best->min_load_ratio ||
-                          (c.min_load_ratio == best->min_load_ratio && c.cop_margin_m > best->cop_margin_m);
-      if (better) best = &c;
+  const truck::TipShape<S, N>* best_any = nullptr;
+  const truck::TipShape<S, N>* best_warned = nullptr;
+  for (int k = 0; k < scan_count + Shape::kBoundarySlots; ++k) {
+    const bool in_scan = k < scan_count;
+    if (in_scan ? (k % kBranches != b || k / kBranches < first || k / kBranches > last)
+                : ((k - scan_count) / 2 != b)) {
+      continue;
     }
+    const truck::TipShape<S, N>& c = search_.candidate(k);
+    if (!c.feasible || c.extension_m < run_lo || c.extension_m > run_hi) continue;
+    if (best_any == nullptr || truck::stands_better(c, *best_any)) best_any = &c;
+    const bool warned = c.cop_margin_m >= config_.shape.warning_margin_m;
+    if (warned && (best_warned == nullptr || truck::stands_better(c, *best_warned))) best_warned = &c;
   }
+  const truck::TipShape<S, N>* best = best_warned != nullptr ? best_warned : best_any;
   if (best == nullptr) {
     refuse(TipMoveRefusal::kClearance);  // the present shape has no feasible neighbour
     return false;
@@ -444,8 +443,8 @@ template <typename S, int N, int K>
 void TipMove<S, N, K>::sample(const VecN<S, N>& q, S& margin, S& clearance, S& deviation) {
   margin = truck::applied_cop_margin(*truck_, truck::held_boom_cg_wrench(model_, data_, q, attitude_gravity_),
                                      attitude_gravity_);
-  const Vec3<S> tip = tip_truck(q);
-  clearance = search_.clearance_of(q);
+  Vec3<S> tip;
+  clearance = search_.clearance_of(q, tip);  // one forward kinematics for both
   deviation = (tip - target_).norm();
 }
 

@@ -76,6 +76,13 @@ struct TipShape {
   bool tips_over = false;
 };
 
+// The choice's order: a larger minimum wheel-load ratio, ties to the larger CoP margin.
+template <typename S, int N>
+bool stands_better(const TipShape<S, N>& c, const TipShape<S, N>& than) {
+  return c.min_load_ratio > than.min_load_ratio ||
+         (c.min_load_ratio == than.min_load_ratio && c.cop_margin_m > than.cop_margin_m);
+}
+
 template <typename S, int N>
 struct TipShapeResult {
   TipShapeVerdict verdict = TipShapeVerdict::kNotConfigured;
@@ -136,7 +143,9 @@ class StableTipShape {
   // (after configure(); at any time, also between a search's steps, which they do not
   // disturb):
   //   - clearance_of: the lowest point of the boom's centre line (every joint origin
-  //     and the tip) above the ground the truck stands on [m];
+  //     and the tip) above the ground the truck stands on [m]; the overload with
+  //     tip_truck_m also gives the tip's position in truck axes (the same forward
+  //     kinematics);
   //   - clears_ground: whether that is at least config().clearance_m;
   //   - score_pose: the boom held still at q, the truck's quasi-static wheel loads with
   //     the gravity of the last begin(): writes out.min_load_ratio, out.cop_margin_m
@@ -147,6 +156,7 @@ class StableTipShape {
     Vec3<S> tip;
     return centre_line_clearance(q, tip);
   }
+  S clearance_of(const VecN<S, N>& q, Vec3<S>& tip_truck_m) const { return centre_line_clearance(q, tip_truck_m); }
   bool clears_ground(const VecN<S, N>& q) const { return clearance_of(q) >= config_.clearance_m; }
   void score_pose(const VecN<S, N>& q, TipShape<S, N>& out) const;
 

@@ -223,10 +223,7 @@ void StableTipShape<S, N, K>::fold(int k) {
     nearest_ = k;
   }
   const auto better_than = [&](int best) {
-    if (best < 0) return true;
-    const TipShape<S, N>& b = shapes_[static_cast<std::size_t>(best)];
-    return c.min_load_ratio > b.min_load_ratio ||
-           (c.min_load_ratio == b.min_load_ratio && c.cop_margin_m > b.cop_margin_m);
+    return best < 0 || stands_better(c, shapes_[static_cast<std::size_t>(best)]);
   };
   if (better_than(best_any_)) best_any_ = k;
   if (c.cop_margin_m >= config_.warning_margin_m) {
